@@ -1,0 +1,10 @@
+# Google Benchmark programs; each compares against a baseline measured in the same run.
+function(tsf_add_benchmark name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE CGAL::T_spline_fitting benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE
+    TSF_EXAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/T_spline_fitting/data"
+    TSF_SHARED_MESH_DIR="${TSF_SHARED_MESH_DIR}")
+endfunction()
+
+tsf_add_benchmark(bench_mesh_checks)

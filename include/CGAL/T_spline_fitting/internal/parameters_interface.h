@@ -1,0 +1,10 @@
+// Copyright (c) 2026 CGAL T_spline_fitting contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The package's own named parameters, one line each: (tag type, tag value, function name).
+// Like CGAL's `parameters_interface.h` this file has no include guard: it is included several
+// times with different definitions of CGAL_TSF_add_named_parameter.
+
+// Tolerances of the contract (relative to the bounding-box diagonal / unit normals).
+CGAL_TSF_add_named_parameter(position_tolerance_t, position_tolerance, position_tolerance)
+CGAL_TSF_add_named_parameter(normal_tolerance_t, normal_tolerance, normal_tolerance)
