@@ -69,6 +69,9 @@ endif()
 set(TSF_SHARED_MESH_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/meshes" CACHE PATH
     "Folder with the development meshes of the workplace (optional)")
 get_filename_component(TSF_SHARED_MESH_DIR "${TSF_SHARED_MESH_DIR}" ABSOLUTE)
+# CGAL's own datasets, from Debian's libcgal-demo package (DESIGN section 10).
+set(TSF_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz" CACHE FILEPATH
+    "CGAL's data archive (Debian package libcgal-demo); tests on it skip when absent")
 
 if(TSF_BUILD_EXAMPLES)
   add_subdirectory(examples/T_spline_fitting)
@@ -96,4 +99,9 @@ if(EXISTS "${TSF_SHARED_MESH_DIR}")
   message(STATUS "  shared development meshes: ${TSF_SHARED_MESH_DIR}")
 else()
   message(STATUS "  shared development meshes: not found (tests that need them will skip)")
+endif()
+if(EXISTS "${TSF_CGAL_DATA_ARCHIVE}")
+  message(STATUS "  CGAL datasets: ${TSF_CGAL_DATA_ARCHIVE}")
+else()
+  message(STATUS "  CGAL datasets: not found (install libcgal-demo; tests on them will skip)")
 endif()

@@ -1,0 +1,80 @@
+// Every mesh of CGAL's own datasets (Debian libcgal-demo): the checks end with a valid repaired
+// mesh or a refusal with a message, never a crash; a few well-known models have known topology.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/T_spline_fitting/mesh_checks.h>
+
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <dirent.h>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace TSF = CGAL::T_spline_fitting;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+
+TEST(CgalDatasets, EveryMeshIsRepairedOrRefusedWithAMessage)
+{
+  if(!tsf_test::file_exists(TSF_CGAL_DATA_ARCHIVE))
+    GTEST_SKIP() << "CGAL's data archive is absent (install libcgal-demo)";
+  const std::string dir = tsf_test::scratch_dir();
+  ASSERT_EQ(std::system(("tar -xzf '" + std::string(TSF_CGAL_DATA_ARCHIVE) + "' -C '" + dir + "' data/meshes").c_str()), 0);
+  const std::string meshes = dir + "/data/meshes";
+
+  std::vector<std::string> names;
+  if(DIR* d = opendir(meshes.c_str()))
+  {
+    while(dirent* e = readdir(d))
+      if(e->d_name[0] != '.')
+        names.push_back(e->d_name);
+    closedir(d);
+  }
+  ASSERT_GT(names.size(), 100u);
+
+  // Topology of well-known models (genus, boundary loops of the first component).
+  const std::map<std::string, std::pair<long, std::size_t> > known = {
+    {"eight.off", {2, 0}}, {"double-torus-example.off", {2, 0}}, {"knot1.off", {1, 0}}, {"pinion.off", {1, 0}},
+    {"rotor.off", {1, 0}}, {"femur.off", {2, 0}}, {"sphere.off", {0, 0}}, {"mech-holes-shark.off", {0, 4}},
+    {"armadillo.off", {0, 0}}, {"bunny00.off", {0, 0}}};
+  std::size_t accepted = 0, refused = 0;
+  for(const std::string& name : names)
+  {
+    SCOPED_TRACE(name);
+    Mesh m;
+    const auto r = TSF::read_and_check_mesh(meshes + "/" + name, m);
+    if(!r.is_valid())
+    {
+      ++refused;
+      EXPECT_FALSE(r.problem.what.empty());
+      EXPECT_FALSE(r.problem.advice.empty());
+      EXPECT_EQ(num_faces(m), 0u);
+      continue;
+    }
+    ++accepted;
+    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(m));
+    EXPECT_TRUE(CGAL::is_triangle_mesh(m));
+    EXPECT_EQ(r.facts.faces, num_faces(m));
+    long chi = 0;
+    for(const auto& c : r.facts.components)
+    {
+      EXPECT_EQ(c.euler_characteristic, 2 - 2 * c.genus - long(c.boundary_loops));
+      EXPECT_GE(c.genus, 0);
+      EXPECT_NE(c.orientation, TSF::Orientation_class::INWARD) << "inward components are flipped";
+      chi += c.euler_characteristic;
+    }
+    EXPECT_EQ(chi, r.facts.euler_characteristic());
+    auto it = known.find(name);
+    if(it != known.end())
+    {
+      ASSERT_EQ(r.facts.components.size(), 1u);
+      EXPECT_EQ(r.facts.components[0].genus, it->second.first);
+      EXPECT_EQ(r.facts.components[0].boundary_loops, it->second.second);
+    }
+  }
+  std::cout << "CGAL datasets: " << accepted << " accepted, " << refused << " refused\n";
+  EXPECT_GE(accepted, names.size() - 5) << "nearly all of CGAL's meshes are usable surfaces";
+}
