@@ -54,6 +54,8 @@ struct Mesh_check_result
 /// bounding-box diagonal; fills `facts.vertices/edges/faces/components/bbox_diagonal`.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \param tm the mesh (manifold by construction, as every halfedge graph)
+/// \param facts receives the topology; the other members are left as they are
 /// \param np optional named parameters among `vertex_point_map`, `geom_traits`
 template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
 void compute_topology_facts(const TriangleMesh& tm, Topology_facts& facts,
@@ -174,6 +176,8 @@ void compute_topology_facts(const TriangleMesh& tm, Topology_facts& facts,
 /// `result.problem` says what is wrong, where, and what the user can do, and `tm` is left empty.
 ///
 /// \tparam TriangleMesh a model of `MutableFaceGraph` (e.g. `CGAL::Surface_mesh<Point_3>`)
+/// \param soup the points and polygons as read, with their source lines for messages
+/// \param tm receives the repaired triangle mesh (cleared first)
 /// \param np optional named parameters among `vertex_point_map`, `geom_traits`
 template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
 Mesh_check_result check_and_repair_polygon_soup(Polygon_soup soup, TriangleMesh& tm,

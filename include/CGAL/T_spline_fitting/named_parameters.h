@@ -25,11 +25,13 @@
 namespace CGAL {
 namespace T_spline_fitting {
 
+#ifndef DOXYGEN_RUNNING
 namespace internal_np {
 #define CGAL_TSF_add_named_parameter(X, Y, Z) enum X { Y };
 #include <CGAL/T_spline_fitting/internal/parameters_interface.h>
 #undef CGAL_TSF_add_named_parameter
 } // namespace internal_np
+#endif
 
 /// A CGAL named-parameter chain that also knows the members of this package.
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
@@ -44,6 +46,7 @@ public:
   explicit Named_function_parameters(const T& v) : Cgal_base(v) {}
   Named_function_parameters(const T& v, const Base& base) : Cgal_base(v, base) {}
 
+#ifndef DOXYGEN_RUNNING
 #define CGAL_add_named_parameter(X, Y, Z)                                                      \
   template <typename K>                                                                        \
   Named_function_parameters<K, CGAL::internal_np::X, self> Z(const K& k) const                 \
@@ -61,6 +64,7 @@ public:
   }
 #include <CGAL/T_spline_fitting/internal/parameters_interface.h>
 #undef CGAL_TSF_add_named_parameter
+#endif
 };
 
 namespace parameters {
@@ -80,6 +84,7 @@ constexpr double default_position_tolerance = 0.002;
 constexpr double default_normal_tolerance = 0.1;
 
 // Free functions that start a chain: every CGAL parameter and every parameter of this package.
+#ifndef DOXYGEN_RUNNING
 #define CGAL_add_named_parameter(X, Y, Z)                                                      \
   template <typename K>                                                                        \
   Named_function_parameters<K, CGAL::internal_np::X> Z(const K& k)                             \
@@ -97,6 +102,7 @@ constexpr double default_normal_tolerance = 0.1;
   }
 #include <CGAL/T_spline_fitting/internal/parameters_interface.h>
 #undef CGAL_TSF_add_named_parameter
+#endif
 
 namespace internal {
 
