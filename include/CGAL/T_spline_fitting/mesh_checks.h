@@ -12,6 +12,7 @@
 #include <CGAL/T_spline_fitting/Topology_facts.h>
 #include <CGAL/T_spline_fitting/named_parameters.h>
 #include <CGAL/T_spline_fitting/IO/read_polygon_soup.h>
+#include <CGAL/T_spline_fitting/internal/Signed_volume.h>
 #include <CGAL/T_spline_fitting/internal/repair_polygon_soup.h>
 
 #include <CGAL/Bbox_3.h>
@@ -82,9 +83,7 @@ void compute_topology_facts(const TriangleMesh& tm, Topology_facts& facts,
 
   std::vector<Component_facts> cf(nc);
   std::vector<CGAL::Bbox_3> box(nc);
-  std::vector<double> volume(nc, 0.0), scale(nc, 0.0);
-  std::vector<std::array<double, 3> > origin(nc);
-  std::vector<bool> has_origin(nc, false);
+  std::vector<internal::Signed_volume> volume(nc);
 
   auto vcomp = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
   for(vertex_descriptor v : vertices(tm))
@@ -103,26 +102,17 @@ void compute_topology_facts(const TriangleMesh& tm, Topology_facts& facts,
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
     {
       const vertex_descriptor v = target(h, tm);
+      const auto p = coords(v);
       if(get(vcomp, v) == std::size_t(-1))
       {
         put(vcomp, v, c);
         ++cf[c].vertices;
-        const auto p = coords(v);
         box[c] += CGAL::Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
-        if(!has_origin[c]) { origin[c] = p; has_origin[c] = true; }
       }
       if(k < 3)
-      {
-        const auto p = coords(v);
-        for(int i = 0; i < 3; ++i) q[k][i] = p[i] - origin[c][i];
-        for(int i = 0; i < 3; ++i) scale[c] = std::max(scale[c], std::abs(q[k][i]));
-      }
-      ++k;
+        q[k++] = p;
     }
-    const auto& a = q[0];
-    const auto& b = q[1];
-    const auto& d = q[2];
-    volume[c] += (a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0]) + a[2] * (b[0] * d[1] - b[1] * d[0])) / 6.0;
+    volume[c].add_triangle(q[0], q[1], q[2]);
   }
 
   // Edges and boundary loops (a loop is a cycle of border halfedges).
@@ -155,12 +145,7 @@ void compute_topology_facts(const TriangleMesh& tm, Topology_facts& facts,
     const CGAL::Bbox_3& bb = box[c];
     x.bbox_diagonal = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
                                 CGAL::square(bb.zmax() - bb.zmin()));
-    if(x.boundary_loops > 0)
-      x.orientation = Orientation_class::OPEN;
-    else if(std::abs(volume[c]) <= 1e-12 * scale[c] * scale[c] * scale[c])
-      x.orientation = Orientation_class::UNDETERMINED;
-    else
-      x.orientation = volume[c] > 0 ? Orientation_class::OUTWARD : Orientation_class::INWARD;
+    x.orientation = x.boundary_loops > 0 ? Orientation_class::OPEN : volume[c].orientation();
     facts.vertices += x.vertices;
     facts.edges += x.edges;
     facts.faces += x.faces;

@@ -15,6 +15,7 @@
 #include <CGAL/T_spline_fitting/Input_problem.h>
 #include <CGAL/T_spline_fitting/Polygon_soup.h>
 #include <CGAL/T_spline_fitting/Topology_facts.h>
+#include <CGAL/T_spline_fitting/internal/Signed_volume.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -406,44 +407,30 @@ private:
     for(const auto& g : groups_)
       if(g.second - g.first == 1)
         open[component_[uses_[g.first].face]] = true;
-    // Signed volume per component, relative to its first vertex to limit cancellation.
-    std::vector<double> volume(n_components_, 0.0), scale(n_components_, 0.0);
-    std::vector<std::array<double, 3> > origin(n_components_);
-    std::vector<bool> has_origin(n_components_, false);
+    std::vector<Signed_volume> volume(n_components_);
+    std::vector<bool> inward(n_components_, false);
     for(std::size_t f = 0; f < soup_.polygons.size(); ++f)
     {
-      const std::size_t c = component_[f];
       const auto& poly = soup_.polygons[f];
-      if(!has_origin[c]) { origin[c] = soup_.points[poly[0]]; has_origin[c] = true; }
-      auto rel = [&](std::size_t v) {
-        const auto& p = soup_.points[v];
-        return std::array<double, 3>{{p[0] - origin[c][0], p[1] - origin[c][1], p[2] - origin[c][2]}};
-      };
-      const auto a = rel(poly[0]);
       for(std::size_t i = 1; i + 1 < poly.size(); ++i)
-      {
-        const auto b = rel(poly[i]), d = rel(poly[i + 1]);
-        volume[c] += (a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0]) + a[2] * (b[0] * d[1] - b[1] * d[0])) / 6.0;
-        for(const auto& q : {a, b, d})
-          for(double x : q) scale[c] = std::max(scale[c], std::abs(x));
-      }
+        volume[component_[f]].add_triangle(soup_.points[poly[0]], soup_.points[poly[i]], soup_.points[poly[i + 1]]);
     }
     bool any_open = false, any_inward = false, any_undetermined = false;
     for(std::size_t c = 0; c < n_components_; ++c)
     {
       if(open[c]) { any_open = true; continue; }
-      const double tiny = 1e-12 * scale[c] * scale[c] * scale[c];
-      if(std::abs(volume[c]) <= tiny) { any_undetermined = true; continue; }
-      if(volume[c] < 0)
+      const Orientation_class o = volume[c].orientation();
+      if(o == Orientation_class::UNDETERMINED) { any_undetermined = true; continue; }
+      if(o == Orientation_class::INWARD)
       {
         any_inward = true;
-        inward_.push_back(c);
+        inward[c] = true;
+        ++rep_.repairs.flipped_inward_components;
       }
     }
     for(std::size_t f = 0; f < soup_.polygons.size(); ++f)
-      if(std::find(inward_.begin(), inward_.end(), component_[f]) != inward_.end())
+      if(inward[component_[f]])
         std::reverse(soup_.polygons[f].begin(), soup_.polygons[f].end());
-    rep_.repairs.flipped_inward_components = inward_.size();
 
     Orientation_class& o = rep_.input_orientation;
     if(rep_.defects.inconsistent_orientation_edges > 0) o = Orientation_class::INCONSISTENT;
@@ -490,7 +477,6 @@ private:
   std::vector<int> flip_;
   std::vector<std::size_t> component_;
   std::size_t n_components_ = 0;
-  std::vector<std::size_t> inward_;
   std::size_t repeated_vertex_faces_ = 0;
 };
 

@@ -90,7 +90,6 @@ public:
   }
 
   std::size_t line_number() const { return line_number_; }
-  std::size_t offset() const { return pos_; }
 
 private:
   std::string_view text_;
