@@ -8,3 +8,8 @@
 // Tolerances of the contract (relative to the bounding-box diagonal / unit normals).
 CGAL_TSF_add_named_parameter(position_tolerance_t, position_tolerance, position_tolerance)
 CGAL_TSF_add_named_parameter(normal_tolerance_t, normal_tolerance, normal_tolerance)
+
+// Writers: replace an existing output file (default false: refuse).
+CGAL_TSF_add_named_parameter(overwrite_t, overwrite, overwrite)
+// Conformal structure: how many of the lowest-energy integral classes are evaluated.
+CGAL_TSF_add_named_parameter(number_of_candidate_forms_t, number_of_candidate_forms, number_of_candidate_forms)
