@@ -8,3 +8,4 @@ function(tsf_add_benchmark name)
 endfunction()
 
 tsf_add_benchmark(bench_mesh_checks)
+tsf_add_benchmark(bench_fitting_error)

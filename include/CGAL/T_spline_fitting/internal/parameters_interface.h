@@ -13,3 +13,9 @@ CGAL_TSF_add_named_parameter(normal_tolerance_t, normal_tolerance, normal_tolera
 CGAL_TSF_add_named_parameter(overwrite_t, overwrite, overwrite)
 // Conformal structure: how many of the lowest-energy integral classes are evaluated.
 CGAL_TSF_add_named_parameter(number_of_candidate_forms_t, number_of_candidate_forms, number_of_candidate_forms)
+// Error measurement: k of the k x k grid per Bezier patch (surface-to-mesh samples, foot point seeds).
+CGAL_TSF_add_named_parameter(samples_per_patch_t, samples_per_patch, samples_per_patch)
+// Disk rectangle map: the four corner vertices (std::array of vertex descriptors, ccw on the boundary).
+CGAL_TSF_add_named_parameter(rectangle_corners_t, rectangle_corners, rectangle_corners)
+// Holomorphic basis: work on the intrinsic Delaunay triangulation of the input (bool).
+CGAL_TSF_add_named_parameter(intrinsic_delaunay_t, intrinsic_delaunay, intrinsic_delaunay)

@@ -1,0 +1,299 @@
+// Copyright (c) 2026 CGAL T_spline_fitting contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The honest two-sided measurement of DESIGN section 1: how far the exported surface (the Bezier
+// patch complex that goes into the CAD file) is from the input mesh, in both directions, and how
+// well its normals agree. It uses nothing of the fitting code, so it can judge it.
+// (Named after the function: a `fitting_error.h` next to `Fitting_error.h` would be the same
+// file on case-insensitive file systems.)
+
+#ifndef CGAL_T_SPLINE_FITTING_MEASURE_FITTING_ERROR_H
+#define CGAL_T_SPLINE_FITTING_MEASURE_FITTING_ERROR_H
+
+#include <CGAL/T_spline_fitting/Fitting_error.h>
+#include <CGAL/T_spline_fitting/IO/Bezier_patch_complex.h>
+#include <CGAL/T_spline_fitting/internal/Bezier_patch_jet.h>
+#include <CGAL/T_spline_fitting/internal/Mesh_error_samples.h>
+#include <CGAL/T_spline_fitting/internal/Surface_foot_point_locator.h>
+#include <CGAL/T_spline_fitting/internal/for_each_index.h>
+#include <CGAL/T_spline_fitting/internal/max_normal_jump.h>
+#include <CGAL/T_spline_fitting/named_parameters.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/tags.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <vector>
+
+namespace CGAL {
+namespace T_spline_fitting {
+
+/// Measures `surface` against `mesh` (DESIGN section 1):
+/// - mesh to surface: from every vertex, edge midpoint and face centroid of `mesh` to its foot
+///   point on `surface` (Newton on the Bezier patches, seeded from a tessellation, continued
+///   across patch sides); the maximum and the root mean square over these samples;
+/// - surface to mesh: from a k x k grid on every patch (sides included) to the closest point of
+///   `mesh` (AABB tree);
+/// - per patch: the largest distance of either direction attributed to it (mesh samples whose
+///   foot point lies on it, its own grid) and the mean and largest normal error |n_mesh - n_S|
+///   over its normal samples: face centroids with their foot point on it (face normal against
+///   the patch normal at the foot point) and its grid points (patch normal against the normal of
+///   the mesh face holding the closest point). Vertices and edge midpoints have no single face
+///   normal and give no normal samples. See Fitting_error for the sign convention;
+/// - the largest angle between the normals of two patches along their shared edges.
+///
+/// The per-sample work runs with TBB when `ConcurrencyTag` is `CGAL::Parallel_tag` (the default
+/// `CGAL::Parallel_if_available_tag` is that when TBB is linked); the result is identical to the
+/// `CGAL::Sequential_tag` run, bit for bit. An empty side makes the distances infinite.
+///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or `CGAL::Parallel_if_available_tag`
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \tparam NamedParameters a sequence of named parameters
+/// \param mesh the input mesh, outward oriented for meaningful normal errors
+/// \param surface a valid patch complex (as the CAD writers accept it)
+/// \param np an optional sequence of named parameters among the ones listed below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `mesh`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `%Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, mesh)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class; its type is the kernel of the AABB
+///                           tree of the mesh (CGAL 5.5's `AABB_traits` takes no kernel instance)}
+///     \cgalParamType{a model of `AABBGeomTraits`}
+///     \cgalParamDefault{a \cgal kernel deduced from the point type}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{samples_per_patch}
+///     \cgalParamDescription{k of the k x k grid on every patch: the surface-to-mesh samples, and the
+///                           tessellation whose nearest triangle seeds every foot point}
+///     \cgalParamType{`std::size_t`, at least 2}
+///     \cgalParamDefault{8}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map, face_index_map}
+///     \cgalParamDescription{the numbering of the mesh's vertices and faces in the result (edges are
+///                           numbered in the order of `edges(mesh)`)}
+///     \cgalParamDefault{the internal index maps of `mesh`, or initialized dynamic ones}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename TriangleMesh,
+          typename NamedParameters = parameters::Default_named_parameters>
+Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_patch_complex& surface,
+                                    const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type Vertex_point_map;
+  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Geom_traits;
+  typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, Vertex_point_map> Primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<Geom_traits, Primitive>> Mesh_tree;
+  typedef typename Geom_traits::Point_3 Point_3;
+  typedef Fitting_error::Point Point;
+  const double infinity = std::numeric_limits<double>::infinity();
+
+  const Vertex_point_map vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                                get_const_property_map(CGAL::vertex_point, mesh));
+  const auto vim = CGAL::get_initialized_vertex_index_map(mesh, np);
+  const auto fim = CGAL::get_initialized_face_index_map(mesh, np);
+  const std::size_t k =
+      (std::max)(std::size_t(2), std::size_t(choose_parameter(get_parameter(np, internal_np::samples_per_patch), 8)));
+
+  const internal::Mesh_error_samples samples = internal::mesh_error_samples(mesh, vpm, vim, fim);
+  Fitting_error result;
+  result.bbox_diagonal = samples.bbox_diagonal;
+  result.samples_per_patch = k;
+  result.patches.resize(surface.faces.size());
+  result.number_of_mesh_samples = samples.points.size();
+  auto to_point = [](const Eigen::Vector3d& p) { return Point{{p[0], p[1], p[2]}}; };
+  auto relative = [&](double d) { return d == 0. ? 0. : d / result.bbox_diagonal; };
+  auto evaluate = [&](std::size_t patch, double u, double v) {
+    return internal::evaluate_Bezier_patch(surface.faces[patch].control_points, u, v);
+  };
+  auto normal_error = [](const Eigen::Vector3d& mesh_normal, const Eigen::Vector3d& surface_normal) {
+    return (mesh_normal - surface_normal).norm();
+  };
+  const bool has_surface = !surface.faces.empty(), has_mesh = samples.faces > 0;
+
+  struct Foot
+  {
+    double distance = std::numeric_limits<double>::infinity();
+    internal::Patch_parameter where;
+    double normal_error = -1.; ///< negative: no normal sample
+  };
+  struct Closest
+  {
+    double distance = std::numeric_limits<double>::infinity();
+    std::size_t face = 0;
+    double normal_error = -1.;
+  };
+  internal::Patch_tessellation grid;
+  if(has_surface)
+    grid.build(surface, k, ConcurrencyTag());
+  std::vector<Foot> feet(samples.points.size());
+  std::vector<Closest> closest(grid.number_of_points());
+  result.number_of_surface_samples = closest.size();
+  std::unique_ptr<internal::Surface_foot_point_locator> locator;
+  Mesh_tree tree;
+
+  // The tree of the tessellation is built (sequentially, in CGAL 5.5) while the grid points go to
+  // the mesh; then the mesh samples go to the surface. Each sample writes its own slot.
+  internal::invoke_both<ConcurrencyTag>(
+      [&] {
+        if(has_surface)
+          locator.reset(new internal::Surface_foot_point_locator(surface, grid));
+      },
+      [&] {
+        if(!has_mesh || closest.empty())
+          return; // without mesh faces every distance stays infinite
+        tree.insert(faces(mesh).first, faces(mesh).second, mesh, vpm);
+        tree.build();
+        tree.accelerate_distance_queries();
+        internal::for_each_index<ConcurrencyTag>(closest.size(), [&](std::size_t s) {
+          const Eigen::Vector3d& q = grid.point(s);
+          const auto hit = tree.closest_point_and_primitive(Point_3(q[0], q[1], q[2]));
+          const Eigen::Vector3d c(CGAL::to_double(hit.first.x()), CGAL::to_double(hit.first.y()),
+                                  CGAL::to_double(hit.first.z()));
+          closest[s].distance = (c - q).norm();
+          closest[s].face = get(fim, hit.second);
+          Eigen::Vector3d n;
+          if(samples.has_face_normal[closest[s].face] && grid.normal(s, n))
+            closest[s].normal_error = normal_error(samples.face_normals[closest[s].face], n);
+        });
+      });
+  if(has_surface)
+    internal::for_each_index<ConcurrencyTag>(feet.size(), [&](std::size_t s) {
+      const internal::Surface_foot_point fp = locator->foot_point(samples.points[s]);
+      feet[s].distance = fp.distance;
+      feet[s].where = fp.where;
+      const std::size_t f = samples.face_of(s);
+      if(f < samples.faces && samples.has_face_normal[f] && fp.has_normal)
+        feet[s].normal_error = normal_error(samples.face_normals[f], fp.normal);
+    });
+
+  // Deterministic reductions, in sample order (the first of equal maxima wins).
+  std::vector<double> normal_sum(surface.faces.size(), 0.);
+  auto add_normal_sample = [&](double e, const internal::Patch_parameter& where) {
+    if(e < 0.)
+      return;
+    Fitting_error::Patch_error& pe = result.patches[where.patch];
+    normal_sum[where.patch] += e;
+    ++pe.normal_samples;
+    ++result.number_of_normal_samples;
+    pe.max_normal_error = (std::max)(pe.max_normal_error, e);
+    if(e > result.max_normal_error)
+    {
+      result.max_normal_error = e;
+      result.max_normal_error_patch = where.patch;
+      result.max_normal_error_u = where.u;
+      result.max_normal_error_v = where.v;
+    }
+  };
+
+  result.vertex_distances.assign(samples.vertices, has_surface ? 0. : infinity);
+  double sum_of_squares = 0.;
+  std::size_t worst_foot = feet.size();
+  for(std::size_t s = 0; s < feet.size(); ++s)
+  {
+    const Foot& foot = feet[s];
+    sum_of_squares += foot.distance * foot.distance;
+    if(s < samples.vertices)
+      result.vertex_distances[s] = foot.distance;
+    if(worst_foot == feet.size() || foot.distance > feet[worst_foot].distance)
+      worst_foot = s;
+    if(!has_surface)
+      continue;
+    Fitting_error::Patch_error& pe = result.patches[foot.where.patch];
+    ++pe.mesh_samples;
+    pe.max_distance_mesh_to_surface = (std::max)(pe.max_distance_mesh_to_surface, foot.distance);
+    add_normal_sample(foot.normal_error, foot.where);
+  }
+  if(worst_foot < feet.size())
+  {
+    const Foot& foot = feet[worst_foot];
+    Fitting_error::Mesh_sample& w = result.worst_mesh_sample;
+    w.kind = samples.kind(worst_foot);
+    w.index = samples.element(worst_foot);
+    w.point = to_point(samples.points[worst_foot]);
+    result.max_distance_mesh_to_surface = foot.distance;
+    result.rms_distance_mesh_to_surface = std::sqrt(sum_of_squares / double(feet.size()));
+    if(has_surface)
+    {
+      w.patch = foot.where.patch;
+      w.u = foot.where.u;
+      w.v = foot.where.v;
+      w.foot_point = to_point(evaluate(w.patch, w.u, w.v).point);
+    }
+  }
+
+  std::size_t worst_closest = closest.size();
+  for(std::size_t s = 0; s < closest.size(); ++s)
+  {
+    const internal::Patch_parameter where = grid.parameter(s);
+    Fitting_error::Patch_error& pe = result.patches[where.patch];
+    pe.max_distance_surface_to_mesh = (std::max)(pe.max_distance_surface_to_mesh, closest[s].distance);
+    add_normal_sample(closest[s].normal_error, where);
+    if(worst_closest == closest.size() || closest[s].distance > closest[worst_closest].distance)
+      worst_closest = s;
+  }
+  if(worst_closest < closest.size())
+  {
+    const internal::Patch_parameter where = grid.parameter(worst_closest);
+    Fitting_error::Surface_sample& w = result.worst_surface_sample;
+    w.patch = where.patch;
+    w.u = where.u;
+    w.v = where.v;
+    const Eigen::Vector3d& q = grid.point(worst_closest);
+    w.point = to_point(q);
+    result.max_distance_surface_to_mesh = closest[worst_closest].distance;
+    if(has_mesh)
+    {
+      const auto hit = tree.closest_point_and_primitive(Point_3(q[0], q[1], q[2]));
+      w.face = closest[worst_closest].face;
+      w.closest_point = Point{{CGAL::to_double(hit.first.x()), CGAL::to_double(hit.first.y()),
+                               CGAL::to_double(hit.first.z())}};
+    }
+  }
+
+  for(std::size_t p = 0; p < result.patches.size(); ++p)
+  {
+    Fitting_error::Patch_error& pe = result.patches[p];
+    pe.max_distance = (std::max)(pe.max_distance_mesh_to_surface, pe.max_distance_surface_to_mesh);
+    if(pe.normal_samples == 0)
+      continue;
+    pe.mean_normal_error = normal_sum[p] / double(pe.normal_samples);
+    if(pe.mean_normal_error > result.max_cell_normal_error)
+    {
+      result.max_cell_normal_error = pe.mean_normal_error;
+      result.worst_normal_cell = p;
+    }
+  }
+
+  result.relative_max_distance_mesh_to_surface = relative(result.max_distance_mesh_to_surface);
+  result.relative_rms_distance_mesh_to_surface = relative(result.rms_distance_mesh_to_surface);
+  result.relative_max_distance_surface_to_mesh = relative(result.max_distance_surface_to_mesh);
+  result.Hausdorff_distance = (std::max)(result.max_distance_mesh_to_surface, result.max_distance_surface_to_mesh);
+  result.relative_Hausdorff_distance = relative(result.Hausdorff_distance);
+
+  if(has_surface)
+  {
+    const internal::Normal_jump jump = internal::max_normal_jump<ConcurrencyTag>(surface, locator->adjacency(), k);
+    result.max_normal_jump = jump.angle;
+    result.max_normal_jump_edge = jump.edge;
+    result.max_normal_jump_point = to_point(jump.point);
+  }
+  return result;
+}
+
+} // namespace T_spline_fitting
+} // namespace CGAL
+
+#endif // CGAL_T_SPLINE_FITTING_MEASURE_FITTING_ERROR_H
