@@ -9,3 +9,4 @@ endfunction()
 
 tsf_add_benchmark(bench_mesh_checks)
 tsf_add_benchmark(bench_fitting_error)
+tsf_add_benchmark(bench_conformal)

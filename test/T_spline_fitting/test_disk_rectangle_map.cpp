@@ -1,0 +1,153 @@
+// The disk rectangle map: exact on planar rectangles (the cotangent Laplacian reproduces linear
+// maps), modulus 1 on a hemisphere with 4 symmetric corners (O(h), with Richardson extrapolation),
+// the reciprocal check |M M~ - 1| shrinking under refinement, ears, given corners, scans, refusals.
+#include <CGAL/T_spline_fitting/disk_rectangle_map.h>
+#include <CGAL/T_spline_fitting/mesh_checks.h>
+
+#include "analytic_meshes.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+namespace TSF = CGAL::T_spline_fitting;
+using tsf_test::Mesh;
+
+namespace {
+
+double distance(const tsf_test::Point_3& a, const tsf_test::Point_3& b) { return std::sqrt(CGAL::squared_distance(a, b)); }
+
+// For a planar rectangle the map is a similarity: M = |side A| / |side B|.
+void expect_exact_rectangle(const Mesh& m, const TSF::Disk_rectangle_map<Mesh>& r)
+{
+  ASSERT_TRUE(r.status.is_ok()) << r.status.message;
+  const double A = distance(m.point(r.corners[0]), m.point(r.corners[1]));
+  const double B = distance(m.point(r.corners[1]), m.point(r.corners[2]));
+  EXPECT_NEAR(r.modulus, A / B, 1e-10 * A / B);
+  EXPECT_LT(r.reciprocal_error, 1e-10);
+  EXPECT_EQ(r.flipped_faces, 0u);
+  // u + i M v is the rectangle itself, scaled by 1/B and rotated: lengths are preserved up to 1/B
+  for(auto h : m.halfedges())
+  {
+    const std::size_t a = std::size_t(m.source(h)), b = std::size_t(m.target(h));
+    EXPECT_NEAR(std::abs(r.uv[b] - r.uv[a]), distance(m.point(m.source(h)), m.point(m.target(h))) / B, 1e-10);
+  }
+}
+
+} // namespace
+
+TEST(DiskRectangleMap, PlanarRectangleIsExact)
+{
+  for(int jittered = 0; jittered < 2; ++jittered)
+  {
+    Mesh m = tsf_test::make_rectangle(3.0, 1.0, 30, 10);
+    if(jittered)
+    {
+      // move only interior vertices, inside the plane: the map stays exact
+      CGAL::Random rnd(3);
+      for(auto v : m.vertices())
+        if(!m.is_border(v))
+          m.point(v) = m.point(v) + tsf_test::Kernel::Vector_3(rnd.get_double(-0.02, 0.02), rnd.get_double(-0.02, 0.02), 0);
+    }
+    const auto r = TSF::disk_rectangle_map(m);
+    EXPECT_EQ(r.corner_rule, TSF::Corner_rule::GEOMETRIC);
+    expect_exact_rectangle(m, r);
+    // the modulus is b/a or a/b, whichever pair of sides is A, C
+    EXPECT_TRUE(std::abs(r.modulus - 3.0) < 0.005 * 3.0 || std::abs(r.modulus - 1.0 / 3.0) < 0.005 / 3.0) << r.modulus;
+  }
+}
+
+TEST(DiskRectangleMap, GivenCornersSwapTheSides)
+{
+  const Mesh m = tsf_test::make_rectangle(2.0, 1.0, 20, 10);
+  const auto automatic = TSF::disk_rectangle_map(m);
+  ASSERT_TRUE(automatic.status.is_ok());
+  std::array<Mesh::Vertex_index, 4> shifted = {{automatic.corners[1], automatic.corners[2], automatic.corners[3], automatic.corners[0]}};
+  const auto given = TSF::disk_rectangle_map(m, TSF::parameters::rectangle_corners(shifted));
+  ASSERT_TRUE(given.status.is_ok()) << given.status.message;
+  EXPECT_EQ(given.corner_rule, TSF::Corner_rule::USER);
+  EXPECT_NEAR(given.modulus * automatic.modulus, 1.0, 1e-10);
+  std::array<Mesh::Vertex_index, 4> wrong = {{automatic.corners[0], automatic.corners[2], automatic.corners[1], automatic.corners[3]}};
+  EXPECT_EQ(TSF::disk_rectangle_map(m, TSF::parameters::rectangle_corners(wrong)).status.code, TSF::Conformal_status::WRONG_TOPOLOGY);
+}
+
+TEST(DiskRectangleMap, EarTrianglesAreSplit)
+{
+  // one strip of quads: every triangle has its three vertices on the boundary
+  const Mesh m = tsf_test::make_rectangle(1.0, 4.0, 1, 4);
+  const auto r = TSF::disk_rectangle_map(m);
+  EXPECT_EQ(r.ear_triangles, num_faces(m));
+  EXPECT_EQ(r.split_edges.size(), 7u); // 4 diagonals and 3 interior rungs
+  EXPECT_EQ(r.midpoint_uv.size(), r.split_edges.size());
+  expect_exact_rectangle(m, r);
+  // each midpoint maps to the midpoint of its edge's image (the map is affine)
+  for(std::size_t i = 0; i < r.split_edges.size(); ++i)
+  {
+    const auto h = m.halfedge(r.split_edges[i]);
+    EXPECT_LT(std::abs(0.5 * (r.uv[std::size_t(m.source(h))] + r.uv[std::size_t(m.target(h))]) - r.midpoint_uv[i]), 1e-10);
+  }
+}
+
+TEST(DiskRectangleMap, HemisphereWithSymmetricCornersHasModulusOne)
+{
+  // converges like O(h) (the corners sit on a smooth boundary); Richardson removes the first order
+  std::vector<double> modulus, reciprocal;
+  for(int n : {14, 28, 56}) // 1568, 6272, 25088 faces
+  {
+    const Mesh m = tsf_test::make_hemisphere(n);
+    const auto r = TSF::disk_rectangle_map(m);
+    ASSERT_TRUE(r.status.is_ok()) << r.status.message;
+    EXPECT_EQ(r.corner_rule, TSF::Corner_rule::ARC_LENGTH);
+    EXPECT_EQ(r.flipped_faces, 0u);
+    modulus.push_back(r.modulus);
+    reciprocal.push_back(r.reciprocal_error);
+  }
+  for(std::size_t i = 1; i < modulus.size(); ++i)
+  {
+    EXPECT_LT(std::abs(modulus[i] - 1), std::abs(modulus[i - 1] - 1));
+    EXPECT_LT(reciprocal[i], reciprocal[i - 1]);
+  }
+  EXPECT_NEAR(modulus.back(), 1.0, 0.01);
+  EXPECT_NEAR(2 * modulus[2] - modulus[1], 1.0, 0.002) << "Richardson extrapolation";
+  RecordProperty("moduli", std::to_string(modulus[0]) + " " + std::to_string(modulus[1]) + " " + std::to_string(modulus[2]));
+}
+
+TEST(DiskRectangleMap, ScannedFaceAndCamelHead)
+{
+  // conformal_findings.md item 8: face_scan |M M~ - 1| = 0.041 (corners by turning), camel_head 0.092
+  // (no corner: equal arc length)
+  struct Case { const char* file; double reference; };
+  for(const Case c : {Case{"face_scan.off", 0.041}, Case{"camel_head.off", 0.092}})
+  {
+    const std::string path = tsf_test::find_mesh(c.file);
+    if(path.empty())
+    {
+      std::cout << c.file << " not found, skipped" << std::endl;
+      continue;
+    }
+    Mesh m;
+    ASSERT_TRUE(TSF::read_and_check_mesh(path, m).is_valid());
+    const auto r = TSF::disk_rectangle_map(m);
+    ASSERT_TRUE(r.status.is_ok()) << c.file << ": " << r.status.message;
+    EXPECT_GT(r.modulus, 0);
+    EXPECT_LT(r.reciprocal_error, 2 * c.reference) << c.file;
+    // zigzag scan boundaries fold a few triangles at the tips of their ears (face_scan: 22 of 2246),
+    // never away from the boundary
+    EXPECT_EQ(r.flipped_faces_off_boundary, 0u) << c.file;
+    EXPECT_LT(r.flipped_faces, 0.015 * double(num_faces(m))) << c.file;
+    std::cout << c.file << ": modulus " << r.modulus << ", |M M~ - 1| = " << r.reciprocal_error << " (reference "
+              << c.reference << "), " << r.ear_triangles << " ear triangles, " << r.split_edges.size() << " chords split, " << r.flipped_faces << " folded triangles, corner rule "
+              << int(r.corner_rule) << std::endl;
+  }
+}
+
+TEST(DiskRectangleMap, RefusesOtherTopologies)
+{
+  const auto torus = TSF::disk_rectangle_map(tsf_test::make_torus(2, 1, 12, 6));
+  EXPECT_EQ(torus.status.code, TSF::Conformal_status::WRONG_TOPOLOGY);
+  const auto annulus = TSF::disk_rectangle_map(tsf_test::make_annulus(1, 2, 16, 4));
+  EXPECT_EQ(annulus.status.code, TSF::Conformal_status::WRONG_TOPOLOGY);
+  EXPECT_FALSE(annulus.status.message.empty());
+}
