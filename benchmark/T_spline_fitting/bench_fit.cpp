@@ -31,6 +31,8 @@ namespace {
 
 std::string mesh_path(const std::string& name)
 {
+  if(std::ifstream(name))
+    return name;
   for(const std::string dir : {TSF_EXAMPLE_DATA_DIR, TSF_SHARED_MESH_DIR})
     if(std::ifstream(dir + "/" + name))
       return dir + "/" + name;
@@ -121,7 +123,9 @@ struct Job
 int main(int argc, char** argv)
 {
   bool baseline = false, rounds = false, diagnose = false, directional = true, predict = true, estimate = true;
-  double fraction = 0.5, smoothing = 1, derivative = 0.1;
+  double fraction = 0.5, smoothing = 0.3, derivative = 0.1;
+  int iterations = 3;
+  std::string cells_file; // --bad-cells=FILE: centre, normal error and sample counts of the patches above the normal tolerance
   std::vector<Job> jobs;
   for(int i = 1; i < argc; ++i)
   {
@@ -138,10 +142,14 @@ int main(int argc, char** argv)
       fraction = std::stod(a.substr(11));
     else if(a.rfind("--smoothing=", 0) == 0)
       smoothing = std::stod(a.substr(12));
+    else if(a.rfind("--iterations=", 0) == 0)
+      iterations = std::stoi(a.substr(13));
     else if(a.rfind("--derivative=", 0) == 0)
       derivative = std::stod(a.substr(13));
     else if(a == "--diagnose")
       diagnose = true;
+    else if(a.rfind("--bad-cells=", 0) == 0)
+      cells_file = a.substr(12);
     else if(a == "--rounds")
       rounds = true;
     else
@@ -196,7 +204,8 @@ int main(int argc, char** argv)
                                   .estimate_between_measurements(estimate)
                                   .refinement_fraction(fraction)
                                   .smoothing_weight(smoothing)
-                                  .derivative_weight(derivative));
+                                  .derivative_weight(derivative)
+                                  .reweighting_iterations(iterations));
     total.stop();
     std::string extra = f.message;
     if(f.chart_shear != 0)
@@ -258,6 +267,9 @@ int main(int argc, char** argv)
       // whether they are smaller than the mesh's faces (no mesh sample has its foot point on them).
       std::size_t bad_n = 0, bad_n_far = 0, bad_n_empty = 0, bad_p = 0, bad_p_far = 0;
       const double radius = 0.05 * e.bbox_diagonal;
+      std::ofstream cells;
+      if(!cells_file.empty())
+        cells.open(cells_file);
       for(std::size_t i = 0; i < e.patches.size(); ++i)
       {
         const auto& pe = e.patches[i];
@@ -267,6 +279,9 @@ int main(int argc, char** argv)
         const double d = std::sqrt(CGAL::squared_distance(c, K::Point_3(w.point[0], w.point[1], w.point[2])));
         if(pe.mean_normal_error > j.normal)
         {
+          if(!cells_file.empty())
+            cells << c.x() << ' ' << c.y() << ' ' << c.z() << ' ' << pe.mean_normal_error << ' ' << pe.mesh_samples << ' '
+                  << pe.normal_samples << '\n';
           ++bad_n;
           bad_n_far += d > radius ? 1 : 0;
           bad_n_empty += pe.mesh_samples == 0 ? 1 : 0;

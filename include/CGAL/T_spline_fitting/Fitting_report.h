@@ -10,6 +10,7 @@
 
 #include <CGAL/T_spline_fitting/Fitting_error.h>
 #include <CGAL/T_spline_fitting/Topology_facts.h>
+#include <CGAL/T_spline_fitting/facet_normal_noise.h>
 #include <CGAL/T_spline_fitting/internal/Json.h>
 
 #include <optional>
@@ -55,6 +56,7 @@ struct Fitting_report
   Status status = FAILED;
   std::string message;
   Topology_facts input;
+  std::optional<Facet_normal_noise> normal_noise; ///< of the input: the floor under any normal error
   double position_tolerance = 0, normal_tolerance = 0;
   std::optional<Layout_summary> layout;
   std::optional<Result_summary> result;
@@ -87,6 +89,14 @@ inline internal::Json to_json(const Fitting_report& r)
   in["genus"] = Json::array_of(r.input.genera());
   in["boundary_loops"] = Json::array_of(r.input.boundary_loops());
   in["bbox_diagonal"] = r.input.bbox_diagonal;
+  if(r.normal_noise)
+  {
+    Json noise = Json::object();
+    noise["mean"] = r.normal_noise->mean;
+    noise["percentile_90"] = r.normal_noise->percentile_90;
+    noise["max"] = r.normal_noise->max;
+    in["facet_normal_noise"] = noise;
+  }
   in["checks"] = to_json(r.input);
   j["input"] = in;
 

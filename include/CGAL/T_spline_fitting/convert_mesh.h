@@ -21,6 +21,7 @@
 #include <CGAL/boost/graph/copy_face_graph.h>
 
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -119,6 +120,30 @@ std::vector<Chart_point> transfer_chart(const Conformal_net<Mesh>& net, const Th
   return chart;
 }
 
+/// When the normal tolerance was missed: where the worst cell is, and whether the mesh's own
+/// facet scatter (Fitting_report::normal_noise) explains it. Empty when the normals were met.
+template <typename GeomTraits>
+std::string normal_miss_explanation(const Fitting_report& report, const T_spline_surface<GeomTraits>& surface)
+{
+  const Fitting_error& e = report.error;
+  if(!(e.max_cell_normal_error > report.normal_tolerance) || e.worst_normal_cell >= surface.number_of_bezier_elements())
+    return std::string();
+  const T_mesh::Element& el = surface.mesh().elements()[e.worst_normal_cell];
+  const double u = 0.5 * double(el.box.x0 + el.box.x1) * surface.unit();
+  const double v = 0.5 * double(el.box.y0 + el.box.y1) * surface.unit();
+  const auto c = surface.point(el.rectangle, u, v);
+  std::ostringstream out;
+  out.precision(3);
+  out << "; the worst cell (mean normal error " << e.max_cell_normal_error << ") is near (" << CGAL::to_double(c.x())
+      << ", " << CGAL::to_double(c.y()) << ", " << CGAL::to_double(c.z()) << ")";
+  if(report.normal_noise && report.normal_noise->percentile_90 >= report.normal_tolerance)
+    out << "; the mesh's faces scatter by " << report.normal_noise->mean << " on average around a smoothed normal "
+        << "field (a tenth of them by more than " << report.normal_noise->percentile_90
+        << "), so no smooth surface meets a normal tolerance of " << report.normal_tolerance
+        << " everywhere: a finer or smoother input mesh, or a larger normal tolerance, is needed";
+  return out.str();
+}
+
 } // namespace internal
 
 /// Converts `mesh` into `surface`: the T-spline with as few control points as the fit finds that
@@ -167,6 +192,7 @@ Fitting_report fit_T_spline(const TriangleMesh& mesh, T_spline_surface<GeomTrait
   {
     internal::Stage_scope<Default_fitting_visitor> stage(visitor, "topology");
     compute_topology_facts(mesh, report.input, np);
+    report.normal_noise = facet_normal_noise(mesh, np);
     report.add_timing("topology", stage.finish());
   }
   const std::string unsupported = unsupported_topology(report.input);
@@ -230,7 +256,9 @@ Fitting_report fit_T_spline(const TriangleMesh& mesh, T_spline_surface<GeomTrait
   report.notes.push_back("fit: " + std::to_string(fit.rounds.size()) + " rounds from " +
                          std::to_string(fit.initial_control_points) + " control points" +
                          (fit.message.empty() ? std::string() : "; " + fit.message));
-  return stop(fit.converged ? Fitting_report::CONVERGED : Fitting_report::NOT_CONVERGED, fit.message);
+  if(fit.converged)
+    return stop(Fitting_report::CONVERGED, fit.message);
+  return stop(Fitting_report::NOT_CONVERGED, fit.message + internal::normal_miss_explanation(report, surface));
 }
 
 } // namespace T_spline_fitting

@@ -108,7 +108,7 @@ namespace T_spline_fitting {
 ///     \cgalParamDescription{expert: the smoothing length of the thin-plate term in local vertex spacings
 ///                           (mu = (c d)^4, see internal/fit_control_points.h); 0 switches it off}
 ///     \cgalParamType{`double`}
-///     \cgalParamDefault{1}
+///     \cgalParamDefault{0.3}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{reweighting_iterations}
 ///     \cgalParamDescription{expert: the most IRLS solves of one global step}
@@ -172,7 +172,7 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
   const bool directional = choose_parameter(get_parameter(np, internal_np::directional_refinement), true);
   internal::Global_fit_options global;
   global.derivative_weight = choose_parameter(get_parameter(np, internal_np::derivative_weight), 0.1);
-  global.smoothing = choose_parameter(get_parameter(np, internal_np::smoothing_weight), 1.0);
+  global.smoothing = choose_parameter(get_parameter(np, internal_np::smoothing_weight), global.smoothing);
   global.iterations = choose_parameter(get_parameter(np, internal_np::reweighting_iterations), 3);
   Default_fitting_visitor default_visitor;
   Visitor visitor = choose_parameter(get_parameter_reference(np, CGAL::internal_np::visitor), default_visitor);

@@ -51,7 +51,7 @@ namespace internal {
 struct Global_fit_options
 {
   double derivative_weight = 0.1; ///< L0
-  double smoothing = 1;           ///< c, smoothing length in vertex spacings
+  double smoothing = 0.3;         ///< c, smoothing length in vertex spacings
   double lambda_length = 0;       ///< h (model units); 0: 1% of the bounding-box diagonal
   int iterations = 3;             ///< IRLS solves at most
 };
