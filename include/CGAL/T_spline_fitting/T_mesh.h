@@ -1601,7 +1601,7 @@ inline T_mesh::Refinement_report T_mesh::refine(const std::vector<std::size_t>& 
   // The closure is local in practice (at most a few dozen rounds, each extending lines by one
   // bay); a seam glued with a shift that is incommensurate with the knot lines can make it run
   // around the surface. Beyond these limits the refinement is undone and refused.
-  const std::size_t closure_limit = 32 * cells.size() + 4 * alive_before.size() + 1024, pass_limit = 128;
+  const std::size_t closure_limit = 32 * cells.size() + 4 * alive_before.size() + 1024, pass_limit = 1024;
   for(std::size_t c : cells)
   {
     if(c >= cells_.size() || !cells_[c].alive || c >= old_count)
@@ -1623,12 +1623,14 @@ inline T_mesh::Refinement_report T_mesh::refine(const std::vector<std::size_t>& 
   {
     if(report.closure_splits > closure_limit || report.closure_passes > pass_limit)
     {
+      const std::string counts = " (" + std::to_string(report.closure_passes) + " passes, " +
+                                 std::to_string(report.closure_splits) + " splits)";
       *this = saved;
       report = Refinement_report();
       report.ok = false;
       report.message = "the refinement closure does not stay local (a seam glued with a shift that is incommensurate "
                        "with the knot lines carries it around the surface); the mesh is unchanged: refine fewer cells "
-                       "at a time, away from such seams";
+                       "at a time, away from such seams" + counts;
       return report;
     }
     compute_vertices();

@@ -40,6 +40,7 @@ struct Position_sample
   double u = 0, v = 0;
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
   double weight = 0;
+  bool on_border = false; ///< a vertex of the mesh's boundary: the surface ends near it
 };
 
 struct Tangent_sample
@@ -74,12 +75,14 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
   Fitting_samples s;
   const std::size_t nv = num_vertices(mesh);
   std::vector<Eigen::Vector3d> points(nv);
+  std::vector<char> border(nv, 0);
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(HUGE_VAL), hi = -lo;
   for(auto v : vertices(mesh))
   {
     const auto& p = get(vpm, v);
     const Eigen::Vector3d q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
     points[get(vim, v)] = q;
+    border[get(vim, v)] = CGAL::is_border(v, mesh) ? 1 : 0;
     lo = lo.cwiseMin(q);
     hi = hi.cwiseMax(q);
   }
@@ -164,6 +167,7 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
     p.v = std::min(std::max(c.v, 0.0), h);
     p.point = points[v];
     p.weight = vertex_area[v];
+    p.on_border = border[v] != 0;
     s.positions.push_back(p);
   }
   return s;

@@ -5,7 +5,9 @@
 // AABB tree): the position error of an element is the largest normal component |(S - X) . n_S|
 // of the residual at its vertex samples (the distance to the tangent plane, which is the foot
 // point distance to first order; the raw residual also counts the tangential drift of the
-// parameterization), its normal error the mean |n_face - n_S| at its face samples and its normal
+// parameterization), except at boundary vertices: the surface ends there, so a drift along it
+// is a real distance (an ear of the boundary that the surface does not reach) and the raw
+// residual |S - X| is taken. Its normal error the mean |n_face - n_S| at its face samples and its normal
 // bias the length of the mean of n_face - n_S. It guides refinement between honest measurements
 // (and gives them the bias): convergence is always decided by those.
 
@@ -58,8 +60,9 @@ std::vector<Element_error> estimate_element_errors(const T_spline_surface<GeomTr
     Eigen::Vector3d point, normal;
     for(const Located_sample* s = p.positions.first(e); s != p.positions.last(e); ++s)
     {
-      const Eigen::Vector3d r = p.samples->positions[s->sample].point;
-      const double d = jet(*s, point, normal) ? std::abs((point - r).dot(normal)) : (point - r).norm();
+      const Position_sample& x = p.samples->positions[s->sample];
+      const double d = jet(*s, point, normal) && !x.on_border ? std::abs((point - x.point).dot(normal))
+                                                              : (point - x.point).norm();
       err.distance = std::max(err.distance, d);
     }
     double sum = 0;
