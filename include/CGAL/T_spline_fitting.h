@@ -9,7 +9,7 @@
 #include <CGAL/T_spline_fitting/named_parameters.h>
 #include <CGAL/T_spline_fitting/mesh_checks.h>
 #include <CGAL/T_spline_fitting/convert_mesh.h>
-#include <CGAL/T_spline_fitting/facet_normal_noise.h>
+#include <CGAL/T_spline_fitting/mesh_faceting.h>
 #include <CGAL/T_spline_fitting/IO/tspline_format.h>
 #include <CGAL/T_spline_fitting/IO/write_IGES.h>
 #include <CGAL/T_spline_fitting/IO/write_OBJ.h>

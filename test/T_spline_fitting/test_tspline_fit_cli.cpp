@@ -141,7 +141,8 @@ TEST(TsplineFitCli, ConversionWritesEveryOutputAndAnHonestReport)
   EXPECT_NE(r.err.find("fitting"), std::string::npos) << r.err; // the stages are shown
   const Json j = Json::parse(tsf_test::read_file(base + ".report.json"));
   EXPECT_EQ(j.at("status").as_string(), "converged");
-  EXPECT_GT(j.at("input").at("facet_normal_noise").at("mean").as_number(), 0); // a faceted torus
+  for(const char* key : {"normal_mean", "normal_percentile_90", "normal_max", "sagitta_percentile_99", "sagitta_max"})
+    EXPECT_GT(j.at("input").at("faceting").at(key).as_number(), 0) << key; // a faceted torus
   const Json& res = j.at("result");
   for(const char* key : {"control_points", "bezier_patches", "max_distance_mesh_to_surface", "max_distance_surface_to_mesh",
                          "max_cell_normal_error", "max_normal_error", "converged"})

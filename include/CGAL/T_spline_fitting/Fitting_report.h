@@ -10,7 +10,7 @@
 
 #include <CGAL/T_spline_fitting/Fitting_error.h>
 #include <CGAL/T_spline_fitting/Topology_facts.h>
-#include <CGAL/T_spline_fitting/facet_normal_noise.h>
+#include <CGAL/T_spline_fitting/mesh_faceting.h>
 #include <CGAL/T_spline_fitting/internal/Json.h>
 
 #include <optional>
@@ -56,7 +56,7 @@ struct Fitting_report
   Status status = FAILED;
   std::string message;
   Topology_facts input;
-  std::optional<Facet_normal_noise> normal_noise; ///< of the input: the floor under any normal error
+  std::optional<Mesh_faceting> faceting; ///< of the input: the floors under the errors of any smooth fit
   double position_tolerance = 0, normal_tolerance = 0;
   std::optional<Layout_summary> layout;
   std::optional<Result_summary> result;
@@ -89,13 +89,15 @@ inline internal::Json to_json(const Fitting_report& r)
   in["genus"] = Json::array_of(r.input.genera());
   in["boundary_loops"] = Json::array_of(r.input.boundary_loops());
   in["bbox_diagonal"] = r.input.bbox_diagonal;
-  if(r.normal_noise)
+  if(r.faceting)
   {
-    Json noise = Json::object();
-    noise["mean"] = r.normal_noise->mean;
-    noise["percentile_90"] = r.normal_noise->percentile_90;
-    noise["max"] = r.normal_noise->max;
-    in["facet_normal_noise"] = noise;
+    Json f = Json::object();
+    f["normal_mean"] = r.faceting->normal_mean;
+    f["normal_percentile_90"] = r.faceting->normal_percentile_90;
+    f["normal_max"] = r.faceting->normal_max;
+    f["sagitta_percentile_99"] = r.faceting->sagitta_percentile_99;
+    f["sagitta_max"] = r.faceting->sagitta_max;
+    in["faceting"] = f;
   }
   in["checks"] = to_json(r.input);
   j["input"] = in;

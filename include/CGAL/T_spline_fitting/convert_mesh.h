@@ -120,27 +120,41 @@ std::vector<Chart_point> transfer_chart(const Conformal_net<Mesh>& net, const Th
   return chart;
 }
 
-/// When the normal tolerance was missed: where the worst cell is, and whether the mesh's own
-/// facet scatter (Fitting_report::normal_noise) explains it. Empty when the normals were met.
+/// When a tolerance was missed: whether the mesh's own facets (Fitting_report::faceting) explain
+/// it, and where the worst normal cell is. Empty when both tolerances were met.
 template <typename GeomTraits>
-std::string normal_miss_explanation(const Fitting_report& report, const T_spline_surface<GeomTraits>& surface)
+std::string tolerance_miss_explanation(const Fitting_report& report, const T_spline_surface<GeomTraits>& surface)
 {
   const Fitting_error& e = report.error;
-  if(!(e.max_cell_normal_error > report.normal_tolerance) || e.worst_normal_cell >= surface.number_of_bezier_elements())
-    return std::string();
-  const T_mesh::Element& el = surface.mesh().elements()[e.worst_normal_cell];
-  const double u = 0.5 * double(el.box.x0 + el.box.x1) * surface.unit();
-  const double v = 0.5 * double(el.box.y0 + el.box.y1) * surface.unit();
-  const auto c = surface.point(el.rectangle, u, v);
   std::ostringstream out;
   out.precision(3);
-  out << "; the worst cell (mean normal error " << e.max_cell_normal_error << ") is near (" << CGAL::to_double(c.x())
-      << ", " << CGAL::to_double(c.y()) << ", " << CGAL::to_double(c.z()) << ")";
-  if(report.normal_noise && report.normal_noise->percentile_90 >= report.normal_tolerance)
-    out << "; the mesh's faces scatter by " << report.normal_noise->mean << " on average around a smoothed normal "
-        << "field (a tenth of them by more than " << report.normal_noise->percentile_90
-        << "), so no smooth surface meets a normal tolerance of " << report.normal_tolerance
-        << " everywhere: a finer or smoother input mesh, or a larger normal tolerance, is needed";
+  bool coarse = false;
+  if(e.relative_Hausdorff_distance > report.position_tolerance && report.faceting &&
+     report.faceting->sagitta_max >= 2 * report.position_tolerance)
+  {
+    coarse = true;
+    out << "; the mesh is coarse for this tolerance: its edges bow up to " << 100 * report.faceting->sagitta_max
+        << "% of the diagonal from the smooth surface through their ends, so no smooth surface comes closer than "
+        << "about " << 50 * report.faceting->sagitta_max << "% to both their ends and their midpoints";
+  }
+  if(e.max_cell_normal_error > report.normal_tolerance && e.worst_normal_cell < surface.number_of_bezier_elements())
+  {
+    const T_mesh::Element& el = surface.mesh().elements()[e.worst_normal_cell];
+    const double u = 0.5 * double(el.box.x0 + el.box.x1) * surface.unit();
+    const double v = 0.5 * double(el.box.y0 + el.box.y1) * surface.unit();
+    const auto c = surface.point(el.rectangle, u, v);
+    out << "; the worst cell (mean normal error " << e.max_cell_normal_error << ") is near (" << CGAL::to_double(c.x())
+        << ", " << CGAL::to_double(c.y()) << ", " << CGAL::to_double(c.z()) << ")";
+    if(report.faceting && report.faceting->normal_percentile_90 >= report.normal_tolerance)
+    {
+      coarse = true;
+      out << "; the mesh's faces scatter by " << report.faceting->normal_mean << " on average around a smoothed "
+          << "normal field (a tenth of them by more than " << report.faceting->normal_percentile_90
+          << "), so no smooth surface meets a normal tolerance of " << report.normal_tolerance << " everywhere";
+    }
+  }
+  if(coarse)
+    out << ": a finer or smoother input mesh, or larger tolerances, are needed";
   return out.str();
 }
 
@@ -192,7 +206,7 @@ Fitting_report fit_T_spline(const TriangleMesh& mesh, T_spline_surface<GeomTrait
   {
     internal::Stage_scope<Default_fitting_visitor> stage(visitor, "topology");
     compute_topology_facts(mesh, report.input, np);
-    report.normal_noise = facet_normal_noise(mesh, np);
+    report.faceting = mesh_faceting(mesh, np);
     report.add_timing("topology", stage.finish());
   }
   const std::string unsupported = unsupported_topology(report.input);
@@ -258,7 +272,7 @@ Fitting_report fit_T_spline(const TriangleMesh& mesh, T_spline_surface<GeomTrait
                          (fit.message.empty() ? std::string() : "; " + fit.message));
   if(fit.converged)
     return stop(Fitting_report::CONVERGED, fit.message);
-  return stop(Fitting_report::NOT_CONVERGED, fit.message + internal::normal_miss_explanation(report, surface));
+  return stop(Fitting_report::NOT_CONVERGED, fit.message + internal::tolerance_miss_explanation(report, surface));
 }
 
 } // namespace T_spline_fitting

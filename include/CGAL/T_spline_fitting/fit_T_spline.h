@@ -47,8 +47,9 @@ namespace T_spline_fitting {
 /// (smallest largest ratio of error to tolerance) when the fit stops early; the result says which,
 /// with the honest measurement of the returned surface.
 ///
-/// Data of the fit: every vertex at its chart point (position, weighted by its area) and every
-/// face at its flat centroid (derivative targets X_u, X_v from the Jacobian of its chart triangle).
+/// Data of the fit: every vertex at its chart point (position, weighted by its area), the midpoint
+/// of every boundary edge at the midpoint of its ends' chart points, and every face at its flat
+/// centroid (derivative targets X_u, X_v from the Jacobian of its chart triangle).
 /// A face whose corners lie in several rectangles is expressed in one rectangle's chart through
 /// the gluing maps; faces that cannot be (more than two sides apart), whose chart triangle is
 /// degenerate, or flipped against the face, give no derivative target (counted in the result).

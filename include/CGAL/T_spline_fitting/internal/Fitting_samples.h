@@ -40,7 +40,7 @@ struct Position_sample
   double u = 0, v = 0;
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
   double weight = 0;
-  bool on_border = false; ///< a vertex of the mesh's boundary: the surface ends near it
+  bool on_border = false; ///< on the mesh's boundary (a vertex or an edge midpoint): the surface ends near it
 };
 
 struct Tangent_sample
@@ -168,6 +168,30 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
     p.point = points[v];
     p.weight = vertex_area[v];
     p.on_border = border[v] != 0;
+    s.positions.push_back(p);
+  }
+
+  // The midpoint of every boundary edge whose ends lie in one rectangle, at the midpoint of their
+  // chart points: the measurement asks the surface to be near the boundary polygon, not only near
+  // its corners, and where the conformal map squeezes the boundary nothing else pulls the
+  // surface's edge out to it.
+  for(auto h : halfedges(mesh))
+  {
+    if(!CGAL::is_border(h, mesh))
+      continue;
+    const std::size_t a = std::size_t(get(vim, source(h, mesh))), b = std::size_t(get(vim, target(h, mesh)));
+    const Chart_point& ca = chart[a];
+    const Chart_point& cb = chart[b];
+    if(ca.patch != cb.patch || ca.patch >= complex.number_of_rectangles() || !std::isfinite(ca.u + ca.v + cb.u + cb.v))
+      continue;
+    const double w = double(complex.width(ca.patch)) * complex.unit(), h2 = double(complex.height(ca.patch)) * complex.unit();
+    Position_sample p;
+    p.patch = ca.patch;
+    p.u = std::min(std::max(0.5 * (ca.u + cb.u), 0.0), w);
+    p.v = std::min(std::max(0.5 * (ca.v + cb.v), 0.0), h2);
+    p.point = 0.5 * (points[a] + points[b]);
+    p.weight = 0.25 * (vertex_area[a] + vertex_area[b]);
+    p.on_border = true;
     s.positions.push_back(p);
   }
   return s;
