@@ -125,6 +125,7 @@ int main(int argc, char** argv)
   bool baseline = false, rounds = false, diagnose = false, directional = true, predict = true, estimate = true;
   double fraction = 0.5, smoothing = 0.3, derivative = 0.1;
   int iterations = 3;
+  double centroids = 0;
   std::size_t grid = 8; // --samples=K: the k x k grid of the honest measurement
   std::string cells_file; // --bad-cells=FILE: centre, normal error and sample counts of the patches above the normal tolerance
   std::vector<Job> jobs;
@@ -143,6 +144,8 @@ int main(int argc, char** argv)
       fraction = std::stod(a.substr(11));
     else if(a.rfind("--smoothing=", 0) == 0)
       smoothing = std::stod(a.substr(12));
+    else if(a.rfind("--centroids=", 0) == 0)
+      centroids = std::stod(a.substr(12));
     else if(a.rfind("--samples=", 0) == 0)
       grid = std::stoul(a.substr(10));
     else if(a.rfind("--iterations=", 0) == 0)
@@ -209,7 +212,8 @@ int main(int argc, char** argv)
                                   .smoothing_weight(smoothing)
                                   .derivative_weight(derivative)
                                   .reweighting_iterations(iterations)
-                                  .samples_per_patch(grid));
+                                  .samples_per_patch(grid)
+                                  .centroid_weight(centroids));
     total.stop();
     std::string extra = f.message;
     if(f.chart_shear != 0)

@@ -27,10 +27,12 @@ typedef TSF::T_spline_surface<Fit_kernel> Surface;
 
 namespace {
 
+// The vertices only: the meshes here sample a spline at their vertices, and their face centroids
+// lie off it by the chord error.
 I::Fitting_samples samples_of(const Parameterized_mesh& p)
 {
   return I::make_fitting_samples(p.mesh, get(CGAL::vertex_point, p.mesh), get(CGAL::vertex_index, p.mesh), p.complex,
-                                 p.chart);
+                                 p.chart, 0.0);
 }
 
 // The global step alone on the T-mesh of `surface`.

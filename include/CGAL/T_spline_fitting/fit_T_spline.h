@@ -44,12 +44,13 @@ namespace T_spline_fitting {
 
 /// Fits `surface` on the layout `complex` to `mesh`, whose vertex of index i (by the vertex index
 /// map) lies at `chart[i]`. On return `surface` is the converged surface, or the best one found
-/// (smallest largest ratio of error to tolerance) when the fit stops early; the result says which,
-/// with the honest measurement of the returned surface.
+/// (smallest product of the factors by which the tolerances are missed) when the fit stops early;
+/// the result says which, with the honest measurement of the returned surface.
 ///
 /// Data of the fit: every vertex at its chart point (position, weighted by its area), the midpoint
 /// of every boundary edge at the midpoint of its ends' chart points, and every face at its flat
-/// centroid (derivative targets X_u, X_v from the Jacobian of its chart triangle).
+/// centroid (derivative targets X_u, X_v from the Jacobian of its chart triangle, and a position
+/// weighted by `centroid_weight` times its area when that is positive).
 /// A face whose corners lie in several rectangles is expressed in one rectangle's chart through
 /// the gluing maps; faces that cannot be (more than two sides apart), whose chart triangle is
 /// degenerate, or flipped against the face, give no derivative target (counted in the result).
@@ -110,6 +111,14 @@ namespace T_spline_fitting {
 ///                           (mu = (c d)^4, see internal/fit_control_points.h); 0 switches it off}
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{0.3}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{centroid_weight}
+///     \cgalParamDescription{expert: the weight of a face centroid's position sample, per unit of face area
+///                           (a vertex's is its area, a third of its faces'); 0 fits the vertices only.
+///                           0.25 brings coarse meshes closer (camel_head, rocker_arm, knot) but
+///                           worsens the normals on a chart carried over from a thinned mesh}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{reweighting_iterations}
 ///     \cgalParamDescription{expert: the most IRLS solves of one global step}
@@ -202,7 +211,9 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
   const Rectangle_complex& layout = adjusted.changed ? adjusted.complex : complex;
   const std::vector<Chart_point>& layout_chart = adjusted.changed ? adjusted.chart : chart;
   result.chart_shear = adjusted.shear;
-  const internal::Fitting_samples samples = internal::make_fitting_samples(mesh, vpm, vim, layout, layout_chart);
+  const double centroid_weight = choose_parameter(get_parameter(np, internal_np::centroid_weight), 0.0);
+  const internal::Fitting_samples samples =
+      internal::make_fitting_samples(mesh, vpm, vim, layout, layout_chart, centroid_weight);
   result.faces_without_derivative_target = samples.faces - samples.tangents.size();
   if(samples.positions.empty() || !(samples.bbox_diagonal > 0))
     return fail("the mesh has no vertex with a chart point, or all its vertices coincide");
@@ -239,7 +250,7 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
   }
   result.initial_control_points = surface.number_of_control_points();
 
-  // The best honestly measured surface: smallest largest ratio of error to tolerance.
+  // The best honestly measured surface (see `score` below).
   std::optional<Surface> best;
   double best_score = 0;
   auto measure = [&](Fitting_round& round) {
@@ -249,8 +260,10 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
     round.position_error = e.relative_Hausdorff_distance;
     round.normal_error = e.max_cell_normal_error;
     round.error_seconds += seconds_since(t);
-    const double score = std::max(e.relative_Hausdorff_distance / position_tolerance,
-                                  e.max_cell_normal_error / normal_tolerance);
+    // The product of the factors by which each tolerance is missed: when one of them is stuck (a
+    // normal error on a defect of the mesh), the other still decides.
+    const double score = std::max(1.0, e.relative_Hausdorff_distance / position_tolerance) *
+                         std::max(1.0, e.max_cell_normal_error / normal_tolerance);
     if(!best || score < best_score)
     {
       best = surface;
@@ -264,7 +277,7 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
   marking.distance_target = margin * tolerance;
   marking.normal_target = margin * normal_tolerance;
   marking.fraction = fraction;
-  double first_score = 0, best_round_score = 0;
+  double first_score = 0, best_position_score = 0, best_normal_score = 0;
   int stagnant_rounds = 0;
   std::optional<Surface> previous; // the surface before a refinement that did not transfer it
   bool last_fit_failed = false;
@@ -322,12 +335,23 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
       }
       marked = internal::elements_to_refine(surface.mesh(), internal::element_errors(e, estimated), resolution, marking);
     }
-    const double score = std::max(round.position_error / position_tolerance, round.normal_error / normal_tolerance);
+    const double position_score = round.position_error / position_tolerance;
+    const double normal_score = round.normal_error / normal_tolerance;
+    const double score = std::max(position_score, normal_score);
     if(round_index == 0)
-      first_score = best_round_score = score;
-    // Rounds that do not lower the largest error: refining noise or a feature the data cannot resolve.
-    stagnant_rounds = score < 0.98 * best_round_score ? 0 : stagnant_rounds + 1;
-    best_round_score = std::min(best_round_score, score);
+    {
+      first_score = score;
+      best_position_score = position_score;
+      best_normal_score = normal_score;
+    }
+    // Rounds that lower neither missed error: refining noise or a feature the data cannot resolve.
+    // The two are watched apart: a normal error stuck on a defect of the mesh must not stop the
+    // position error from going down.
+    const bool progress = (position_score > 1 && position_score < 0.98 * best_position_score) ||
+                          (normal_score > 1 && normal_score < 0.98 * best_normal_score);
+    stagnant_rounds = progress ? 0 : stagnant_rounds + 1;
+    best_position_score = std::min(best_position_score, position_score);
+    best_normal_score = std::min(best_normal_score, normal_score);
     const double done = first_score > 1 && score > 1 ? std::log(first_score / score) / std::log(first_score) : 1.0;
     if(!visitor.progress(std::min(0.99, std::max(0.0, done))))
     {
@@ -344,7 +368,7 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
     if(stagnant_rounds >= max_stagnant_rounds)
     {
       result.rounds.push_back(round);
-      result.message = "the largest error has not decreased in " + std::to_string(max_stagnant_rounds) + " rounds";
+      result.message = "neither missed error has decreased in " + std::to_string(max_stagnant_rounds) + " rounds";
       break;
     }
 

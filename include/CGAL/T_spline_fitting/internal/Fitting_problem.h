@@ -48,7 +48,10 @@ public:
     {
       for(const Tangent_sample& t : samples.tangents)
         global_.scale2 += t.scale2() / double(samples.tangents.size());
-      global_.spacing2 = samples.area / double(std::max<std::size_t>(1, samples.positions.size()));
+      std::size_t vertices = 0;
+      for(const Position_sample& p : samples.positions)
+        vertices += p.vertex ? 1 : 0;
+      global_.spacing2 = samples.area / double(std::max<std::size_t>(1, vertices));
       if(!(global_.scale2 > 0))
         global_.scale2 = 1;
     }
@@ -69,10 +72,11 @@ public:
         ++sum[c].faces;
       }
       for(const Located_sample* s = positions.first(e); s != positions.last(e); ++s)
-      {
-        sum[c].area += samples.positions[s->sample].weight;
-        ++sum[c].vertices;
-      }
+        if(samples.positions[s->sample].vertex)
+        {
+          sum[c].area += samples.positions[s->sample].weight;
+          ++sum[c].vertices;
+        }
     }
     if(value_.size() < sum.size())
       value_.resize(sum.size());

@@ -41,6 +41,7 @@ struct Position_sample
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
   double weight = 0;
   bool on_border = false; ///< on the mesh's boundary (a vertex or an edge midpoint): the surface ends near it
+  bool vertex = true;     ///< a mesh vertex (the sample spacing of the regularisation counts only these)
 };
 
 struct Tangent_sample
@@ -70,7 +71,8 @@ struct Fitting_samples
 /// Reads the samples; `chart[i]` is the chart point of the vertex of index i (by `vim`).
 template <typename TriangleMesh, typename VertexPointMap, typename VertexIndexMap>
 Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPointMap& vpm, const VertexIndexMap& vim,
-                                     const Rectangle_complex& complex, const std::vector<Chart_point>& chart)
+                                     const Rectangle_complex& complex, const std::vector<Chart_point>& chart,
+                                     double centroid_weight = 0)
 {
   Fitting_samples s;
   const std::size_t nv = num_vertices(mesh);
@@ -192,6 +194,22 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
     p.point = 0.5 * (points[a] + points[b]);
     p.weight = 0.25 * (vertex_area[a] + vertex_area[b]);
     p.on_border = true;
+    p.vertex = false;
+    s.positions.push_back(p);
+  }
+
+  // Face centroids (when asked): the measurement asks the surface to be near the faces, not only
+  // near their corners; on a coarse mesh a fit through the vertices alone bows away from the faces.
+  for(std::size_t i = 0; centroid_weight > 0 && i < s.tangents.size(); ++i)
+  {
+    const Tangent_sample& t = s.tangents[i];
+    Position_sample p;
+    p.patch = t.patch;
+    p.u = t.u;
+    p.v = t.v;
+    p.point = t.point;
+    p.weight = centroid_weight * t.weight;
+    p.vertex = false;
     s.positions.push_back(p);
   }
   return s;
