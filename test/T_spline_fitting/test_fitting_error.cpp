@@ -108,7 +108,7 @@ TEST(Fitting_error, parallel_planes_are_at_their_distance)
   ASSERT_EQ(e.patches.size(), 1u);
   EXPECT_EQ(e.patches[0].mesh_samples, e.number_of_mesh_samples);
   EXPECT_NEAR(e.patches[0].max_distance, d, 1e-12);
-  EXPECT_EQ(e.patches[0].normal_samples, num_faces(mesh) + 64);
+  EXPECT_EQ(e.patches[0].normal_samples, e.number_of_mesh_samples + 64); // every mesh sample and the grid
   EXPECT_LE(e.max_normal_error, 1e-12);
   EXPECT_LE(e.max_cell_normal_error, 1e-12);
   EXPECT_EQ(e.max_normal_jump, 0.);
@@ -337,7 +337,8 @@ TEST(Fitting_error, a_tilted_patch_has_the_normal_error_of_its_angle)
   EXPECT_NEAR(e.patches[0].max_normal_error, expected, 1e-12);
   EXPECT_NEAR(e.max_cell_normal_error, expected, 1e-12);
   EXPECT_NEAR(e.max_normal_error, expected, 1e-12);
-  EXPECT_EQ(e.patches[0].normal_samples, 6u * 6u * 2u + 64u);
+  // Every vertex, edge midpoint and face centroid of the 6 x 6 grid mesh, and the 8 x 8 patch grid.
+  EXPECT_EQ(e.patches[0].normal_samples, 7u * 7u + (2u * 6u * 7u + 6u * 6u) + 6u * 6u * 2u + 64u);
 }
 
 TEST(Fitting_error, a_crease_shows_as_the_normal_jump)

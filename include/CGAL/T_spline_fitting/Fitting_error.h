@@ -21,8 +21,9 @@ namespace T_spline_fitting {
 /// of edges(mesh) (for a Surface_mesh without removed elements, all three are its indices).
 ///
 /// Normal errors are |n_mesh - n_S| for unit normals with their signs: n_S is du x dv of the
-/// patch (the orientation of its loop, counter-clockwise in (u, v)) and n_mesh the normal of a
-/// mesh face by its vertex order (outward for an outward-oriented mesh). A surface oriented
+/// patch (the orientation of its loop, counter-clockwise in (u, v)) and n_mesh the mesh's normal
+/// field: angle-weighted vertex normals of the faces by their vertex order (outward for an
+/// outward-oriented mesh), interpolated linearly across each face. A surface oriented
 /// against the mesh therefore shows errors close to 2, not 0.
 struct Fitting_error
 {

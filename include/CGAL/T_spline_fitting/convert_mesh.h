@@ -145,13 +145,6 @@ std::string tolerance_miss_explanation(const Fitting_report& report, const T_spl
     const auto c = surface.point(el.rectangle, u, v);
     out << "; the worst cell (mean normal error " << e.max_cell_normal_error << ") is near (" << CGAL::to_double(c.x())
         << ", " << CGAL::to_double(c.y()) << ", " << CGAL::to_double(c.z()) << ")";
-    if(report.faceting && report.faceting->normal_percentile_90 >= report.normal_tolerance)
-    {
-      coarse = true;
-      out << "; the mesh's faces scatter by " << report.faceting->normal_mean << " on average around a smoothed "
-          << "normal field (a tenth of them by more than " << report.faceting->normal_percentile_90
-          << "), so no smooth surface meets a normal tolerance of " << report.normal_tolerance << " everywhere";
-    }
   }
   if(coarse)
     out << ": a finer or smoother input mesh, or larger tolerances, are needed";

@@ -44,10 +44,11 @@ namespace T_spline_fitting {
 ///   `mesh` (AABB tree);
 /// - per patch: the largest distance of either direction attributed to it (mesh samples whose
 ///   foot point lies on it, its own grid) and the mean and largest normal error |n_mesh - n_S|
-///   over its normal samples: face centroids with their foot point on it (face normal against
-///   the patch normal at the foot point) and its grid points (patch normal against the normal of
-///   the mesh face holding the closest point). Vertices and edge midpoints have no single face
-///   normal and give no normal samples. See Fitting_error for the sign convention;
+///   over its normal samples: every mesh sample with its foot point on it (the mesh normal there
+///   against the patch normal at the foot point) and its grid points (patch normal against the
+///   mesh normal at the closest point). The mesh normal is the paper's normal of the
+///   triangulation: angle-weighted vertex normals, interpolated linearly across the faces. See
+///   Fitting_error for the sign convention;
 /// - the largest angle between the normals of two patches along their shared edges.
 ///
 /// The per-sample work runs with TBB when `ConcurrencyTag` is `CGAL::Parallel_tag` (the default
@@ -164,9 +165,9 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
                                   CGAL::to_double(hit.first.z()));
           closest[s].distance = (c - q).norm();
           closest[s].face = get(fim, hit.second);
-          Eigen::Vector3d n;
-          if(samples.has_face_normal[closest[s].face] && grid.normal(s, n))
-            closest[s].normal_error = normal_error(samples.face_normals[closest[s].face], n);
+          Eigen::Vector3d n, mesh_n;
+          if(grid.normal(s, n) && samples.normal_on_face(closest[s].face, c, mesh_n))
+            closest[s].normal_error = normal_error(mesh_n, n);
         });
       });
   if(has_surface)
@@ -174,9 +175,9 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
       const internal::Surface_foot_point fp = locator->foot_point(samples.points[s]);
       feet[s].distance = fp.distance;
       feet[s].where = fp.where;
-      const std::size_t f = samples.face_of(s);
-      if(f < samples.faces && samples.has_face_normal[f] && fp.has_normal)
-        feet[s].normal_error = normal_error(samples.face_normals[f], fp.normal);
+      Eigen::Vector3d mesh_n;
+      if(fp.has_normal && samples.normal(s, mesh_n))
+        feet[s].normal_error = normal_error(mesh_n, fp.normal);
     });
 
   // Deterministic reductions, in sample order (the first of equal maxima wins).

@@ -4,9 +4,10 @@
 // How far a mesh's facets are from any smooth surface: the floors under the errors of every
 // smooth fit, so that a missed tolerance on a coarse or noisy mesh is told apart from a failure
 // of the fit.
-// - Normals: the normal tolerance is a mean of |n_mesh - n_S| per cell (DESIGN section 1), a mean
-//   of absolute values, so facet scatter does not average out: a cell on faces that deviate by
-//   0.15 from every smooth field cannot meet a tolerance of 0.1, however fine the T-mesh.
+// - Normals: how far the facets turn from the normal field of the mesh (its vertex normals,
+//   interpolated). The normal tolerance is measured against that field, not against the facets
+//   (measure_fitting_error()), so these figures say how faceted the mesh is, not what a fit can
+//   reach; a face far from it (normal_max near 2) is folded back against its neighbours.
 // - Positions: the measurement includes edge midpoints. An edge (a, b) of a smooth surface
 //   sampled at a and b bows away from its chord by the sagitta |(n_b - n_a) . (b - a)| / 8 (the
 //   arc of normal curvature k over a chord of length l has sagitta k l^2 / 8, and

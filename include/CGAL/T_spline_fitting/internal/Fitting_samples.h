@@ -4,10 +4,10 @@
 // The data a fit matches, read once from the mesh and its chart points into flat arrays:
 // - position samples: every vertex at its chart point, weighted by its area (a third of the areas
 //   of its faces), so that the sum approximates the L2 distance over the surface;
-// - tangent samples: every face at its flat centroid, with the 3D centroid, the face's area, its
-//   unit normal and the Jacobian of the chart triangle (3D edges against flat edges: the
-//   derivative targets X_u, X_v; translations between charts do not change it). A face gets no
-//   tangent sample when its chart triangle cannot be framed in one chart (see
+// - tangent samples: every face at its flat centroid, with the 3D centroid, the face's area, the
+//   unit normal of the mesh's normal field there (vertex_normals.h) and the Jacobian of the chart
+//   triangle (3D edges against flat edges: the derivative targets X_u, X_v; translations between
+//   charts do not change it). A face gets no tangent sample when its chart triangle cannot be framed in one chart (see
 //   face_chart_frames.h), is degenerate, or is flipped against the face's orientation.
 
 #ifndef CGAL_T_SPLINE_FITTING_INTERNAL_FITTING_SAMPLES_H
@@ -16,6 +16,7 @@
 #include <CGAL/T_spline_fitting/Chart_point.h>
 #include <CGAL/T_spline_fitting/Rectangle_complex.h>
 #include <CGAL/T_spline_fitting/internal/face_chart_frames.h>
+#include <CGAL/T_spline_fitting/internal/vertex_normals.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -50,7 +51,7 @@ struct Tangent_sample
   double u = 0, v = 0;
   Eigen::Vector3d point = Eigen::Vector3d::Zero(); ///< the 3D centroid
   Eigen::Vector3d du = Eigen::Vector3d::Zero(), dv = Eigen::Vector3d::Zero();
-  Eigen::Vector3d normal = Eigen::Vector3d::Zero(); ///< unit face normal
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero(); ///< unit mesh normal at the centroid
   double weight = 0;                               ///< face area
   /// The squared conformal scale (|X_u|^2 + |X_v|^2) / 2: 3D length per flat length, squared.
   double scale2() const { return 0.5 * (du.squaredNorm() + dv.squaredNorm()); }
@@ -104,6 +105,7 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
     for(int k = 0; k < 3; ++k)
       corner_charts[f][std::size_t(k)] = chart[face_vertices[f][std::size_t(k)]];
   const std::vector<Face_frame> frames = face_chart_frames(complex, corner_charts);
+  const std::vector<Eigen::Vector3d> vertex_normals = angle_weighted_vertex_normals(points, face_vertices);
 
   std::vector<double> vertex_area(nv, 0);
   for(std::size_t f = 0; f < face_vertices.size(); ++f)
@@ -149,9 +151,15 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
     t.u = (fr.corners[0][0] + fr.corners[1][0] + fr.corners[2][0]) / 3;
     t.v = (fr.corners[0][1] + fr.corners[1][1] + fr.corners[2][1]) / 3;
     t.point = (a + b + c) / 3;
-    t.du = J.col(0);
-    t.dv = J.col(1);
-    t.normal = n.normalized();
+    const auto& fv = face_vertices[f];
+    const Eigen::Vector3d face_normal = n.normalized();
+    if(!interpolated_normal(vertex_normals[fv[0]], vertex_normals[fv[1]], vertex_normals[fv[2]], 1, 1, 1, t.normal))
+      t.normal = face_normal;
+    // The derivative targets turned by the least rotation from the face's plane to the tangent
+    // plane of the normal field, so that matching them matches the normals that are measured.
+    const Eigen::Matrix3d turn = Eigen::Quaterniond::FromTwoVectors(face_normal, t.normal).toRotationMatrix();
+    t.du = turn * J.col(0);
+    t.dv = turn * J.col(1);
     t.weight = area;
     s.tangents.push_back(t);
   }
