@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -119,4 +120,26 @@ TEST(ConvertMesh, VertexOrderOfTheFileDoesNotMatter)
   ASSERT_EQ(b.status, TSF::Fitting_report::CONVERGED) << b.message;
   EXPECT_NEAR(double(shuffled_control_points), double(ordered_points), 0.1 * double(ordered_points));
   EXPECT_LE(b.result->max_distance_mesh_to_surface, 0.002);
+}
+
+// On the 3-holed torus the square initial cells meet at T-junctions all along the seams of the
+// motorcycle-graph layout, and their closure runs through the seams' shifts around the surface;
+// the fit starts from one cell per rectangle instead and gives a measured surface (before: no
+// surface, "the initial T-mesh cannot be made analysis-suitable").
+TEST(ConvertMesh, GenusThreeGetsAMeasuredSurface)
+{
+  const std::string path = tsf_test::find_mesh("3holes.off");
+  if(path.empty())
+    GTEST_SKIP() << "3holes.off (shared development meshes) not found";
+  Mesh m;
+  ASSERT_TRUE(TSF::read_and_check_mesh(path, m).is_valid());
+  TSF::T_spline_surface<K> surface;
+  const TSF::Fitting_report r = TSF::fit_T_spline(m, surface, TSF::parameters::position_tolerance(0.002));
+  ASSERT_TRUE(r.status == TSF::Fitting_report::CONVERGED || r.status == TSF::Fitting_report::NOT_CONVERGED) << r.message;
+  ASSERT_TRUE(r.result.has_value());
+  EXPECT_GT(surface.number_of_bezier_elements(), 24u); // more than one element per rectangle
+  EXPECT_LT(r.error.relative_Hausdorff_distance, 0.02) << r.message;
+  std::cout << "3holes at 0.2% / 0.1: " << surface.number_of_control_points() << " control points, distance "
+            << r.error.relative_Hausdorff_distance << ", cell normal " << r.error.max_cell_normal_error << "; "
+            << r.message << "\n";
 }

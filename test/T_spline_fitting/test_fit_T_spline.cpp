@@ -298,3 +298,35 @@ TEST(FitTSpline, RefusesAChartOfTheWrongSize)
   EXPECT_FALSE(f.converged);
   EXPECT_NE(f.message.find("chart"), std::string::npos) << f.message;
 }
+
+// A T-mesh much finer than the data, without thin plate or derivative terms: the normal
+// equations are singular along the control points no sample sees. The global step then adds a
+// ridge toward the current control points and still interpolates the samples.
+TEST(FitTSpline, SingularNormalEquationsAreSolvedWithARidge)
+{
+  const Parameterized_mesh torus = tsf_test::torus_of_revolution(2, 0.8, 12, 6);
+  TSF::T_mesh mesh;
+  const TSF::Rectangle_complex::Length longest = std::max(torus.complex.width(0), torus.complex.height(0));
+  ASSERT_TRUE(mesh.initialize_uniform(torus.complex, longest / 48).ok);
+  Surface s(mesh);
+  ASSERT_GT(s.number_of_control_points(), 8 * torus.mesh.number_of_vertices());
+  const I::Fitting_samples samples = samples_of(torus);
+  I::Fitting_problem problem;
+  I::Cell_statistics statistics;
+  problem.set_mesh(s, samples, statistics);
+  I::Global_fit_options bare;
+  bare.derivative_weight = 0;
+  bare.smoothing = 0;
+  bare.iterations = 1;
+  const I::Global_fit_report r = I::fit_control_points(s, problem, bare);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_GT(r.ridge, 0.);
+  double worst = 0;
+  for(const I::Position_sample& p : samples.positions)
+  {
+    const Fit_kernel::Point_3 q = s.point(p.patch, p.u, p.v);
+    worst = std::max(worst, (Eigen::Vector3d(q.x(), q.y(), q.z()) - p.point).norm());
+  }
+  std::cout << "ridge " << r.ridge << ", largest residual " << worst / samples.bbox_diagonal << " (relative)\n";
+  EXPECT_LE(worst / samples.bbox_diagonal, 1e-4);
+}

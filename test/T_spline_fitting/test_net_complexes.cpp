@@ -59,9 +59,9 @@ TSF::Check_result coarse_mesh(const RC& c, Length per_side, TSF::T_mesh& m)
   for(std::size_t r = 0; r < n; ++r)
   {
     const Length w = c.width(r), h = c.height(r);
-    const Length side = std::max<Length>(1, std::min(w, h) / per_side);
-    const Length nx = std::max<Length>(1, Length(std::llround(double(w) / double(side))));
-    const Length ny = std::max<Length>(1, Length(std::llround(double(h) / double(side))));
+    const Length side = std::max<Length>(1, std::min(w, h) / std::max<Length>(1, per_side));
+    const Length nx = per_side == 0 ? 1 : std::max<Length>(1, Length(std::llround(double(w) / double(side))));
+    const Length ny = per_side == 0 ? 1 : std::max<Length>(1, Length(std::llround(double(h) / double(side))));
     for(Length i = 1; i < nx; ++i)
       xs[r].push_back(i * w / nx);
     for(Length j = 1; j < ny; ++j)
@@ -365,13 +365,14 @@ void check_genus_two_and_more_layouts(bool build_t_splines)
       // nested there, see T_mesh.h): the amount is reported, not required.
       TSF::T_mesh m;
       TSF::Check_result r = TSF::Check_result::failure("not tried");
-      Length per_side = 1;
-      for(; per_side <= 1 && !r.ok; per_side *= 2)
+      // As the fit's initial T-mesh: square cells, else one cell per rectangle (per_side 0).
+      for(Length per_side : {Length(1), Length(0)})
       {
         r = coarse_mesh(l->complex, per_side, m);
-        if(!r.ok)
-          std::cout << "[ net      ]   " << name << ": coarse mesh with " << per_side
-                    << " cells across the short sides: " << r.message << "\n";
+        if(r.ok)
+          break;
+        std::cout << "[ net      ]   " << name << ": coarse mesh with " << per_side
+                  << " cells across the short sides: " << r.message << "\n";
       }
       EXPECT_TRUE(r.ok) << name << ": " << r.message;
       if(!r.ok)
@@ -389,8 +390,11 @@ void check_genus_two_and_more_layouts(bool build_t_splines)
 
 TEST(NetComplexes, GenusTwoAndMoreLayoutsFinalize) { check_genus_two_and_more_layouts(false); }
 
-// KNOWN FAILURE (disabled): on 9 of the 10 layouts of eight (level sets), 3holes, fertility and
-// casting the analysis-suitability closure of the coarse T-mesh gives up ("does not stay local"):
-// very thin rectangles glued to others with a different grid spacing. The initial T-mesh of the
-// fit needs grid lines shared across glued sides first. Run with --gtest_also_run_disabled_tests.
+// KNOWN FAILURE (disabled). Square cells: on 9 of the 10 layouts of eight (level sets), 3holes,
+// fertility and casting the analysis-suitability closure gives up ("does not stay local"). One
+// cell per rectangle (the fit's fallback): every layout gets an AS coarse T-mesh, but three
+// checks still fail: partition of unity on fertility (motorcycle graph, |sum - 1| = 0.018), nested
+// refinement away from crease ends on 3holes (the surface moves by 0.13 of the diagonal), and AS
+// after random refinements on casting (motorcycle graph: crossing extensions of two crease ends,
+// which the closure does not extend). Run with --gtest_also_run_disabled_tests.
 TEST(NetComplexes, DISABLED_GenusTwoAndMoreLayoutsCarryTSplines) { check_genus_two_and_more_layouts(true); }

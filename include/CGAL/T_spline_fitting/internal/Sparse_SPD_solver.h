@@ -38,6 +38,9 @@ public:
   void analyze(const Matrix& a)
   {
     solver_.reset(new Solver());
+#ifdef CGAL_T_SPLINE_FITTING_USE_CHOLMOD
+    solver_->cholmod().print = 0; // an indefinite matrix is reported by factorize(), not on stderr
+#endif
     solver_->analyzePattern(a);
   }
 

@@ -67,6 +67,7 @@ struct Global_fit_report
   bool ok = true;
   std::string message;
   std::vector<Irls_step> steps;
+  double ridge = 0; ///< the diagonal added when the normal equations were not positive definite (0: none)
 };
 
 /// Per-element terms of the objective, for the current weights.
@@ -220,17 +221,28 @@ Global_fit_report fit_control_points(T_spline_surface<GeomTraits>& surface, Fitt
   {
     const Fitting_objective objective(p, lambda, options.smoothing);
     p.system.assemble([&](std::size_t e, Matrix16& m, Matrix16x3& r) { objective(e, m, r); });
-    if(!p.solver.factorize(p.system.matrix()))
-    {
-      report.ok = false;
-      report.message = "the normal equations are not positive definite";
-      return report;
-    }
     Eigen::MatrixXd solution;
-    if(!p.solver.solve(p.system.rhs(), solution))
+    bool solved = p.solver.factorize(p.system.matrix()) && p.solver.solve(p.system.rhs(), solution);
+    for(double ridge = 1e-10; !solved && ridge <= 1e-4; ridge *= 100)
+    {
+      // Round-off made the matrix indefinite along control points that the data barely sees (an
+      // element with one sample and a tiny thin-plate weight): a ridge toward the current control
+      // points (the previous surface, transferred exactly) pins those and leaves the rest.
+      Eigen::SparseMatrix<double> m = p.system.matrix();
+      Eigen::MatrixXd rhs = p.system.rhs();
+      const double scale = ridge * m.diagonal().cwiseAbs().maxCoeff();
+      for(Eigen::Index i = 0; i < m.rows(); ++i)
+      {
+        m.coeffRef(i, i) += scale;
+        rhs.row(i) += scale * points.row(i);
+      }
+      solved = p.solver.factorize(m) && p.solver.solve(rhs, solution);
+      report.ridge = scale;
+    }
+    if(!solved)
     {
       report.ok = false;
-      report.message = "solving the normal equations failed";
+      report.message = "the normal equations are not positive definite, even with a ridge of 1e-4 of their diagonal";
       return report;
     }
     Irls_step step;

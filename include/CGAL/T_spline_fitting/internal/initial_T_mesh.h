@@ -5,7 +5,8 @@
 // factor of a global map varies by factors of thousands on protrusions, DESIGN section 7).
 //
 // It starts from about square cells, one across the short side of every rectangle, made
-// analysis-suitable, and then 4-splits (with the AS closure of T_mesh::refine) every cell whose
+// analysis-suitable (or from one cell per rectangle when that closure does not stay local), and
+// then 4-splits (with the AS closure of T_mesh::refine) every cell whose
 // face samples say it is too large for the tolerance: with s = sqrt(surface area of the cell)
 // and theta the area-weighted RMS angle between the face normals and their mean, a cubic spline
 // element of size s on a surface of curvature k ~ 3.5 theta / s has an error of about
@@ -176,33 +177,44 @@ inline Check_result initial_T_mesh(const Rectangle_complex& complex, const Fitti
 {
   typedef Rectangle_complex::Length Length;
   const std::size_t n = complex.number_of_rectangles();
-  std::vector<std::vector<Length>> xs(n), ys(n);
-  for(std::size_t r = 0; r < n; ++r)
-  {
-    const Length w = complex.width(r), h = complex.height(r);
-    Length side = std::min(w, h);
-    Length nx = std::max<Length>(1, Length(std::llround(double(w) / double(side))));
-    if(r < options.column_multiple.size() && options.column_multiple[r] > 1)
+  // About square cells, or (square = false) one cell per rectangle (and the column multiple).
+  auto grid = [&](bool square) {
+    std::vector<std::vector<Length>> xs(n), ys(n);
+    for(std::size_t r = 0; r < n; ++r)
     {
-      nx = round_up_to_multiple(nx, options.column_multiple[r]);
-      side = std::max<Length>(1, w / nx);
+      const Length w = complex.width(r), h = complex.height(r);
+      Length side = square ? std::min(w, h) : w;
+      Length nx = std::max<Length>(1, Length(std::llround(double(w) / double(side))));
+      if(r < options.column_multiple.size() && options.column_multiple[r] > 1)
+      {
+        nx = round_up_to_multiple(nx, options.column_multiple[r]);
+        side = std::max<Length>(1, w / nx);
+      }
+      const Length ny = square ? std::max<Length>(1, Length(std::llround(double(h) / double(side)))) : 1;
+      for(Length i = 1; i < nx; ++i)
+        xs[r].push_back(i * w / nx);
+      for(Length j = 1; j < ny; ++j)
+        ys[r].push_back(j * h / ny);
     }
-    const Length ny = std::max<Length>(1, Length(std::llround(double(h) / double(side))));
-    for(Length i = 1; i < nx; ++i)
-      xs[r].push_back(i * w / nx);
-    for(Length j = 1; j < ny; ++j)
-      ys[r].push_back(j * h / ny);
-  }
-  Check_result c = mesh.initialize(complex, xs, ys);
+    Check_result c = mesh.initialize(complex, xs, ys);
+    if(c && !mesh.is_analysis_suitable())
+    {
+      // Rectangles of different sizes glued side by side meet at T-junctions: close them.
+      const T_mesh::Refinement_report r = mesh.refine({});
+      if(!r.ok)
+        c = Check_result::failure("the initial T-mesh cannot be made analysis-suitable: " + r.message);
+    }
+    return c;
+  };
+  // The square cells of long rectangles glued along their long sides meet at T-junctions all
+  // along the seams, and on genus >= 2 layouts their closure can run through the seams' shifts
+  // around the surface (3holes: 160 cells would need some 60000 control points). One cell per
+  // rectangle keeps only the layout's own T-junctions; the sizing below refines from there.
+  Check_result c = grid(true);
+  if(!c && n > 1)
+    c = grid(false);
   if(!c)
     return c;
-  if(!mesh.is_analysis_suitable())
-  {
-    // Rectangles of different sizes glued side by side meet at T-junctions: close them.
-    const T_mesh::Refinement_report r = mesh.refine({});
-    if(!r.ok)
-      return Check_result::failure("the initial T-mesh cannot be made analysis-suitable: " + r.message);
-  }
   for(int round = 0; round < options.max_rounds; ++round)
   {
     if(mesh.number_of_control_points() >= options.max_control_points)
