@@ -7,7 +7,8 @@
 // - tangent samples: every face at its flat centroid, with the 3D centroid, the face's area, the
 //   unit normal of the mesh's normal field there (vertex_normals.h) and the Jacobian of the chart
 //   triangle (3D edges against flat edges: the derivative targets X_u, X_v; translations between
-//   charts do not change it). A face gets no tangent sample when its chart triangle cannot be framed in one chart (see
+//   charts do not change it), turned into the tangent plane of that normal. A face gets no
+//   tangent sample when its chart triangle cannot be framed in one chart (see
 //   face_chart_frames.h), is degenerate, or is flipped against the face's orientation.
 
 #ifndef CGAL_T_SPLINE_FITTING_INTERNAL_FITTING_SAMPLES_H

@@ -6,9 +6,9 @@
 //
 // It starts from about square cells, one across the short side of every rectangle, made
 // analysis-suitable (or from one cell per rectangle when that closure does not stay local), and
-// then 4-splits (with the AS closure of T_mesh::refine) every cell whose
-// face samples say it is too large for the tolerance: with s = sqrt(surface area of the cell)
-// and theta the area-weighted RMS angle between the face normals and their mean, a cubic spline
+// then 4-splits (with the AS closure of T_mesh::refine) every cell whose face samples say it is
+// too large for the tolerance: with s = sqrt(surface area of the cell) and theta the
+// area-weighted RMS angle between the face samples' normals and their mean, a cubic spline
 // element of size s on a surface of curvature k ~ 3.5 theta / s has an error of about
 // 0.02 k^3 s^4 ~ 0.8 theta^3 s, so the cell is split when theta^3 s > factor * tolerance, or when
 // theta exceeds `max_angle` whatever its size. Cells with fewer than `min_samples` faces are
