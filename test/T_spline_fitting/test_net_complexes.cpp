@@ -396,5 +396,8 @@ TEST(NetComplexes, GenusTwoAndMoreLayoutsFinalize) { check_genus_two_and_more_la
 // checks still fail: partition of unity on fertility (motorcycle graph, |sum - 1| = 0.018), nested
 // refinement away from crease ends on 3holes (the surface moves by 0.13 of the diagonal), and AS
 // after random refinements on casting (motorcycle graph: crossing extensions of two crease ends,
-// which the closure does not extend). Run with --gtest_also_run_disabled_tests.
+// which the closure does not extend). On fertility every wrong sum lies in one rectangle bounded
+// by creases, in the elements next to its corner (0, 0), which has crease ends at three corners
+// (valence-4 crease ends at (0, 0), (20674069, 0), (0, 21936341)): overlapping fading zones.
+// Run with --gtest_also_run_disabled_tests.
 TEST(NetComplexes, DISABLED_GenusTwoAndMoreLayoutsCarryTSplines) { check_genus_two_and_more_layouts(true); }
