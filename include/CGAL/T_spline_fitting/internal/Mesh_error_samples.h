@@ -55,7 +55,12 @@ struct Mesh_error_samples
   bool normal(std::size_t s, Eigen::Vector3d& n) const
   {
     if(s < vertices)
-      return interpolated_normal(vertex_normals[s], vertex_normals[s], vertex_normals[s], 1, 0, 0, n);
+    {
+      if(vertex_normals[s].squaredNorm() == 0.)
+        return false;
+      n = vertex_normals[s]; // already unit
+      return true;
+    }
     if(s < vertices + edges)
     {
       const auto& e = edge_vertices[s - vertices];
