@@ -5,10 +5,12 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/T_spline_fitting.h>
 
+#include "t_spline_test_support.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 #include <iostream>
 #include <sstream>
@@ -126,20 +128,53 @@ TEST(ConvertMesh, VertexOrderOfTheFileDoesNotMatter)
 // motorcycle-graph layout, and their closure runs through the seams' shifts around the surface;
 // the fit starts from one cell per rectangle instead and gives a measured surface (before: no
 // surface, "the initial T-mesh cannot be made analysis-suitable").
-TEST(ConvertMesh, GenusThreeGetsAMeasuredSurface)
+namespace {
+
+/// A closed mesh of genus >= 2 from the shared meshes gets a measured surface at 0.2% / 0.1, and
+/// the report says that its T-mesh is not analysis-suitable when, and only when, it is not.
+void expect_measured_surface(const std::string& file, std::size_t rectangles)
 {
-  const std::string path = tsf_test::find_mesh("3holes.off");
+  const std::string path = tsf_test::find_mesh(file);
   if(path.empty())
-    GTEST_SKIP() << "3holes.off (shared development meshes) not found";
+    GTEST_SKIP() << file << " (shared development meshes) not found";
   Mesh m;
   ASSERT_TRUE(TSF::read_and_check_mesh(path, m).is_valid());
   TSF::T_spline_surface<K> surface;
   const TSF::Fitting_report r = TSF::fit_T_spline(m, surface, TSF::parameters::position_tolerance(0.002));
   ASSERT_TRUE(r.status == TSF::Fitting_report::CONVERGED || r.status == TSF::Fitting_report::NOT_CONVERGED) << r.message;
   ASSERT_TRUE(r.result.has_value());
-  EXPECT_GT(surface.number_of_bezier_elements(), 24u); // more than one element per rectangle
+  EXPECT_GT(surface.number_of_bezier_elements(), rectangles); // more than one element per rectangle
   EXPECT_LT(r.error.relative_Hausdorff_distance, 0.02) << r.message;
-  std::cout << "3holes at 0.2% / 0.1: " << surface.number_of_control_points() << " control points, distance "
-            << r.error.relative_Hausdorff_distance << ", cell normal " << r.error.max_cell_normal_error << "; "
-            << r.message << "\n";
+  const bool noted = std::any_of(r.notes.begin(), r.notes.end(), [](const std::string& n) {
+    return n.find("not analysis-suitable") != std::string::npos;
+  });
+  const bool suitable = surface.mesh().is_analysis_suitable();
+  EXPECT_EQ(noted, !suitable);
+  // The fitted T-spline is a partition of unity (no overlapping fading zones of crease ends left).
+  std::mt19937 rng(7);
+  std::vector<TSF::T_spline_surface<K>::Basis_value> b;
+  double unity = 0;
+  for(int i = 0; i < 2000; ++i)
+  {
+    const tsf_test::Sample p = tsf_test::random_sample(surface, rng);
+    surface.basis(p.patch, p.u, p.v, b);
+    double sum = 0;
+    for(const auto& x : b)
+      sum += x.value;
+    unity = std::max(unity, std::abs(sum - 1));
+  }
+  EXPECT_LT(unity, 1e-12) << file;
+  std::cout << file << " at 0.2% / 0.1: " << surface.number_of_control_points() << " control points, distance "
+            << r.error.relative_Hausdorff_distance << ", cell normal " << r.error.max_cell_normal_error
+            << (suitable ? "" : ", T-mesh not analysis-suitable") << ", |sum - 1| " << unity << "; " << r.message << "\n";
+}
+
+} // namespace
+
+TEST(ConvertMesh, GenusThreeGetsAMeasuredSurface) { expect_measured_surface("3holes.off", 24); }
+
+// fertility's initial T-mesh keeps crossing extensions of crease ends; the fit's refinements remove them.
+TEST(ConvertMesh, GenusFourGetsAMeasuredSurface)
+{
+  expect_measured_surface("fertility.off", 36);
 }

@@ -398,6 +398,9 @@ TEST(NetComplexes, GenusTwoAndMoreLayoutsFinalize) { check_genus_two_and_more_la
 // after random refinements on casting (motorcycle graph: crossing extensions of two crease ends,
 // which the closure does not extend). On fertility every wrong sum lies in one rectangle bounded
 // by creases, in the elements next to its corner (0, 0), which has crease ends at three corners
-// (valence-4 crease ends at (0, 0), (20674069, 0), (0, 21936341)): overlapping fading zones.
+// (valence-4 crease ends at (0, 0), (20674069, 0), (0, 21936341)): overlapping fading zones,
+// where the extensions of two crease ends cross (shortening one of them was tried: see the
+// design notes). The fit's refinements remove those crossings on fertility (its final T-spline
+// is AS and a partition of unity, test_convert_mesh), not all of them on casting.
 // Run with --gtest_also_run_disabled_tests.
 TEST(NetComplexes, DISABLED_GenusTwoAndMoreLayoutsCarryTSplines) { check_genus_two_and_more_layouts(true); }

@@ -234,32 +234,55 @@ Fitting_report fit_T_spline(const TriangleMesh& mesh, T_spline_surface<GeomTrait
                            std::to_string(threshold) + "); the fit and the measurement use the full input");
   }
 
-  std::vector<Chart_point> chart;
-  Rectangle_complex complex;
+  Conformal_net<Work_mesh> net;
   {
     internal::Stage_scope<Default_fitting_visitor> stage(visitor, "layout");
-    const Conformal_net<Work_mesh> net =
-        compute_conformal_net(thin ? thinned : work, parameters::position_tolerance(report.position_tolerance));
+    net = compute_conformal_net(thin ? thinned : work, parameters::position_tolerance(report.position_tolerance));
     stage.finish();
-    report.add_timing("parameterization", net.structure_seconds);
-    report.add_timing("layout", net.figures.seconds);
-    report.layout = summarize_layout(net);
-    if(!net.is_valid())
-      return stop(Fitting_report::FAILED, "the conformal net failed: " + net.status.message +
-                                               (net.validation.problems.empty() ? "" : " (" + net.validation.problems + ")"));
-    const std::vector<Chart_point> work_chart = thin ? internal::transfer_chart(net, correspondence) : net.chart;
-    chart.resize(work_vertex.size());
+  }
+  report.add_timing("parameterization", net.structure_seconds);
+  report.add_timing("layout", net.figures.seconds);
+  report.layout = summarize_layout(net);
+  if(!net.is_valid())
+    return stop(Fitting_report::FAILED, "the conformal net failed: " + net.status.message +
+                                             (net.validation.problems.empty() ? "" : " (" + net.validation.problems + ")"));
+  // The preferred layout first; a valid alternative (genus >= 2) when no initial T-mesh that is
+  // analysis-suitable could be built on it (the closure of many crease ends may not stay local).
+  std::vector<const Conformal_net<Work_mesh>*> layouts{&net};
+  for(const Conformal_net<Work_mesh>& a : net.alternatives)
+    if(a.is_valid())
+      layouts.push_back(&a);
+  Fitting_result fit;
+  std::string refused;
+  for(const Conformal_net<Work_mesh>* layout : layouts)
+  {
+    const std::vector<Chart_point> work_chart = thin ? internal::transfer_chart(*layout, correspondence) : layout->chart;
+    std::vector<Chart_point> chart(work_vertex.size());
     for(std::size_t v = 0; v < chart.size(); ++v)
       chart[v] = work_chart[work_vertex[v]];
-    complex = net.complex;
+    fit = fit_T_spline_on_layout(mesh, layout->complex, chart, surface, np);
+    if(!fit.rounds.empty())
+    {
+      if(layout != &net)
+      {
+        report.layout = summarize_layout(*layout);
+        report.notes.push_back(refused + "; the " + layout->method + " layout was used");
+      }
+      break;
+    }
+    refused += (refused.empty() ? "" : "; ") + ("the " + layout->method + " layout carries no fit: " + fit.message);
   }
-
-  const Fitting_result fit = fit_T_spline_on_layout(mesh, complex, chart, surface, np);
   report.add_timing("fitting", fit.seconds);
   report.result = fit.summary();
   report.error = fit.error;
   if(fit.rounds.empty())
-    return stop(Fitting_report::FAILED, "the fit failed: " + fit.message);
+    return stop(Fitting_report::FAILED, layouts.size() > 1 ? refused : "the fit failed: " + fit.message);
+  std::string crossing;
+  if(!surface.mesh().is_analysis_suitable(&crossing))
+    report.notes.push_back("the T-mesh is not analysis-suitable (" + crossing +
+                           "): extensions of crease ends cross there, and the closure never moves a crease end, so the "
+                           "blending functions may not sum to one nearby; the surface is still exact (Bezier extraction) "
+                           "and measured as it is");
   report.notes.push_back("fit: " + std::to_string(fit.rounds.size()) + " rounds from " +
                          std::to_string(fit.initial_control_points) + " control points" +
                          (fit.message.empty() ? std::string() : "; " + fit.message));
