@@ -194,6 +194,32 @@ inline Sample random_sample(const Surface& s, std::mt19937& rng)
   return Sample{r, t(rng) * double(s.complex().width(r)) * s.unit(), t(rng) * double(s.complex().height(r)) * s.unit()};
 }
 
+/// The largest |sum of the blending functions - 1| and |sum of their derivatives| (scaled by the
+/// element size) at random points.
+inline double partition_of_unity_error(const Surface& s, int samples, std::mt19937& rng, double* derivative_error = nullptr)
+{
+  std::vector<Surface::Basis_value> b;
+  double worst = 0, worst_derivative = 0;
+  for(int i = 0; i < samples; ++i)
+  {
+    const Sample p = random_sample(s, rng);
+    s.basis(p.patch, p.u, p.v, b);
+    double sum = 0, du = 0, dv = 0;
+    for(const Surface::Basis_value& x : b)
+    {
+      sum += x.value;
+      du += x.du;
+      dv += x.dv;
+    }
+    const Surface::Bezier_element e = s.bezier_element(s.locate_element(p.patch, p.u, p.v));
+    worst = std::max(worst, std::abs(sum - 1));
+    worst_derivative = std::max({worst_derivative, std::abs(du) * (e.u1 - e.u0), std::abs(dv) * (e.v1 - e.v0)});
+  }
+  if(derivative_error)
+    *derivative_error = worst_derivative;
+  return worst;
+}
+
 /// The diagonal of the bounding box of the control points (the scale of relative errors).
 inline double control_scale(const Surface& s)
 {

@@ -152,17 +152,7 @@ void expect_measured_surface(const std::string& file, std::size_t rectangles)
   EXPECT_EQ(noted, !suitable);
   // The fitted T-spline is a partition of unity (no overlapping fading zones of crease ends left).
   std::mt19937 rng(7);
-  std::vector<TSF::T_spline_surface<K>::Basis_value> b;
-  double unity = 0;
-  for(int i = 0; i < 2000; ++i)
-  {
-    const tsf_test::Sample p = tsf_test::random_sample(surface, rng);
-    surface.basis(p.patch, p.u, p.v, b);
-    double sum = 0;
-    for(const auto& x : b)
-      sum += x.value;
-    unity = std::max(unity, std::abs(sum - 1));
-  }
+  const double unity = tsf_test::partition_of_unity_error(surface, 2000, rng);
   EXPECT_LT(unity, 1e-12) << file;
   std::cout << file << " at 0.2% / 0.1: " << surface.number_of_control_points() << " control points, distance "
             << r.error.relative_Hausdorff_distance << ", cell normal " << r.error.max_cell_normal_error

@@ -44,32 +44,6 @@ std::vector<double> open_knot_vector(const std::vector<Length>& lines)
   return t;
 }
 
-// The largest |sum of the blending functions - 1| and |sum of their derivatives| (scaled by the
-// element size) at random points.
-double partition_of_unity_error(const Surface& s, int samples, std::mt19937& rng, double* derivative_error = nullptr)
-{
-  std::vector<Surface::Basis_value> b;
-  double worst = 0, worst_derivative = 0;
-  for(int i = 0; i < samples; ++i)
-  {
-    const Sample p = random_sample(s, rng);
-    s.basis(p.patch, p.u, p.v, b);
-    double sum = 0, du = 0, dv = 0;
-    for(const Surface::Basis_value& x : b)
-    {
-      sum += x.value;
-      du += x.du;
-      dv += x.dv;
-    }
-    const Surface::Bezier_element e = s.bezier_element(s.locate_element(p.patch, p.u, p.v));
-    worst = std::max(worst, std::abs(sum - 1));
-    worst_derivative = std::max({worst_derivative, std::abs(du) * (e.u1 - e.u0), std::abs(dv) * (e.v1 - e.v0)});
-  }
-  if(derivative_error)
-    *derivative_error = worst_derivative;
-  return worst;
-}
-
 // lambda_min / lambda_max of the mass matrix (Gram matrix of the blending functions with 4 x 4
 // points per element): zero when the functions are linearly dependent.
 double mass_matrix_ratio(const Surface& s)

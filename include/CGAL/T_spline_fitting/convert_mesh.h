@@ -246,8 +246,8 @@ Fitting_report fit_T_spline(const TriangleMesh& mesh, T_spline_surface<GeomTrait
   if(!net.is_valid())
     return stop(Fitting_report::FAILED, "the conformal net failed: " + net.status.message +
                                              (net.validation.problems.empty() ? "" : " (" + net.validation.problems + ")"));
-  // The preferred layout first; a valid alternative (genus >= 2) when no initial T-mesh that is
-  // analysis-suitable could be built on it (the closure of many crease ends may not stay local).
+  // The preferred layout first; a valid alternative (genus >= 2) when no initial T-mesh could be
+  // built on it (its closure may not stay local).
   std::vector<const Conformal_net<Work_mesh>*> layouts{&net};
   for(const Conformal_net<Work_mesh>& a : net.alternatives)
     if(a.is_valid())
