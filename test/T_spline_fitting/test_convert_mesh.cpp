@@ -124,10 +124,6 @@ TEST(ConvertMesh, VertexOrderOfTheFileDoesNotMatter)
   EXPECT_LE(b.result->max_distance_mesh_to_surface, 0.002);
 }
 
-// On the 3-holed torus the square initial cells meet at T-junctions all along the seams of the
-// motorcycle-graph layout, and their closure runs through the seams' shifts around the surface;
-// the fit starts from one cell per rectangle instead and gives a measured surface (before: no
-// surface, "the initial T-mesh cannot be made analysis-suitable").
 namespace {
 
 /// A closed mesh of genus >= 2 from the shared meshes gets a measured surface at 0.2% / 0.1, and
@@ -161,6 +157,10 @@ void expect_measured_surface(const std::string& file, std::size_t rectangles)
 
 } // namespace
 
+// On the 3-holed torus the square initial cells meet at T-junctions all along the seams of the
+// motorcycle-graph layout, and their closure runs through the seams' shifts around the surface;
+// the fit starts from one cell per rectangle instead and gives a measured surface (before: no
+// surface, "the initial T-mesh cannot be made analysis-suitable").
 TEST(ConvertMesh, GenusThreeGetsAMeasuredSurface) { expect_measured_surface("3holes.off", 24); }
 
 // fertility's initial T-mesh keeps crossing extensions of crease ends; the fit's refinements remove them.
