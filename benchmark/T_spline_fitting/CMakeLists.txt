@@ -16,4 +16,7 @@ tsf_add_benchmark(bench_fit)
 # The uniform tensor-product baseline of end_to_end_table.py (a program, not a Google Benchmark).
 add_executable(uniform_fit uniform_fit.cpp)
 target_link_libraries(uniform_fit PRIVATE CGAL::T_spline_fitting)
+# The subdivided copies of the scaling rows of end_to_end_table.py (--loop-steps).
+add_executable(loop_subdivide loop_subdivide.cpp)
+target_link_libraries(loop_subdivide PRIVATE CGAL::T_spline_fitting)
 tsf_add_benchmark(bench_conformal_net)

@@ -6,7 +6,12 @@ patches, the achieved two-sided distance and cell normal error (from the report)
 every stage, the peak memory of the run, and, with --baseline, the control points of a uniform
 tensor-product fit to the same tolerances measured in the same run.
 
-Usage: end_to_end_table.py [--bin build/bin] [--tolerances 0.002/0.1,0.001/0.1] [--baseline] MESH...
+With --loop-steps 0,1,2 every mesh is also run after 1 and 2 Loop subdivisions (about 4x and 16x
+the vertices, by `loop_subdivide`), and a second table gives the time and peak memory of each
+size against the unsubdivided run of the same invocation: the scaling with mesh size alone.
+
+Usage: end_to_end_table.py [--bin build/bin] [--tolerances 0.002/0.1,0.001/0.1] [--baseline]
+                           [--loop-steps 0,1,2] MESH...
 """
 import argparse
 import json
@@ -35,8 +40,11 @@ def main():
     parser.add_argument("--tolerances", default="0.002/0.1,0.001/0.1",
                         help="comma-separated position/normal pairs (default 0.002/0.1,0.001/0.1)")
     parser.add_argument("--baseline", action="store_true", help="also run the uniform tensor-product baseline")
+    parser.add_argument("--loop-steps", default="0",
+                        help="comma-separated numbers of Loop subdivisions of every mesh (default 0: the mesh as given)")
     parser.add_argument("meshes", nargs="+")
     args = parser.parse_args()
+    loop_steps = [int(x) for x in args.loop_steps.split(",")]
     tolerances = [tuple(float(x) for x in pair.split("/")) for pair in args.tolerances.split(",")]
     tspline_fit = os.path.join(args.bin, "tspline_fit")
     uniform_fit = os.path.join(args.bin, "uniform_fit")
@@ -48,9 +56,18 @@ def main():
         header += ["uniform CPs", "ratio"]
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
+    scaling = []  # (name, steps, tolerances, vertices, seconds, peak MB)
     with tempfile.TemporaryDirectory() as scratch:
-        for mesh in args.meshes:
-            name = os.path.basename(mesh)
+        for given, steps in ((m, k) for m in args.meshes for k in loop_steps):
+            mesh, name = given, os.path.basename(given)
+            if steps > 0:
+                mesh = os.path.join(scratch, f"{os.path.splitext(name)[0]}_loop{steps}.off")
+                made = subprocess.run([os.path.join(args.bin, "loop_subdivide"), given, str(steps), mesh],
+                                      capture_output=True, text=True)
+                if made.returncode != 0:
+                    print(f"| {name} loop {steps} | subdivision failed: {made.stderr.strip()} |")
+                    continue
+                name += f" (Loop {steps})"
             for position, normal in tolerances:
                 base = os.path.join(scratch, f"{os.path.splitext(name)[0]}_{position}")
                 command = [tspline_fit, mesh, "--quiet", "--force", "--output", base,
@@ -86,7 +103,22 @@ def main():
                     else:
                         row += [f"exit {b.returncode}", ""]
                 print("| " + " | ".join(str(x) for x in row) + " |", flush=True)
+                scaling.append((os.path.basename(given), steps, (position, normal), r["input"]["vertices"], seconds, peak))
+    if len(loop_steps) > 1:
+        print_scaling(scaling)
     return 0
+
+
+def print_scaling(rows):
+    """Time and memory of every subdivided run against the unsubdivided run of the same mesh."""
+    print()
+    print("| mesh | tolerances | V | V ratio | total (s) | time ratio | peak MB | memory ratio |")
+    print("|---|---|---|---|---|---|---|---|")
+    base = {(m, t): (v, s, p) for m, k, t, v, s, p in rows if k == 0}
+    for m, k, t, v, s, p in rows:
+        v0, s0, p0 = base.get((m, t), (None, None, None))
+        ratios = [f"{v / v0:.1f}", f"{s / s0:.2f}", f"{p / p0:.2f}"] if v0 else ["", "", ""]
+        print(f"| {m} (Loop {k}) | {t[0]}/{t[1]} | {v} | {ratios[0]} | {s:.1f} | {ratios[1]} | {p:.0f} | {ratios[2]} |")
 
 
 if __name__ == "__main__":
