@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <iostream>
 #include <optional>
@@ -214,14 +215,13 @@ TEST(ConvertMesh, MissedNormalToleranceNamesTheWorstCellAndItsSamples)
 }
 
 // On genus >= 2 the worst normal cells can sit at the zeros of the form (eight): the explanation
-// names the extraordinary point when the worst cell lies within two cell sizes of it.
+// names the extraordinary point when it lies within twice the worst cell's size on the surface.
 TEST(ConvertMesh, MissedNormalToleranceNamesANearbyExtraordinaryPoint)
 {
   TSF::T_spline_surface<K> cone = tsf_test::uniform_surface(tsf_test::cone8_complex(), 512);
   ASSERT_TRUE(TSF::interpolate_at_greville_points(cone, [](std::size_t, double u, double v) { return K::Point_3(u, v, 0); }).ok);
-  const TSF::Rectangle_complex& complex = cone.complex();
   std::optional<TSF::Rectangle_complex::Incidence> ep;
-  for(const TSF::Rectangle_complex::Layout_vertex& v : complex.layout_vertices())
+  for(const TSF::Rectangle_complex::Layout_vertex& v : cone.complex().layout_vertices())
     if(v.is_extraordinary && !v.on_boundary)
       ep = v.incidences.front();
   ASSERT_TRUE(ep.has_value());
@@ -233,15 +233,15 @@ TEST(ConvertMesh, MissedNormalToleranceNamesANearbyExtraordinaryPoint)
   std::size_t near = 0, far = 0;
   for(std::size_t e = 0; e < cone.number_of_bezier_elements(); ++e)
   {
+    // In the EP's own rectangle the surface is its chart: distances in ticks, cells 512 x 512.
     const TSF::T_mesh::Element& el = cone.mesh().elements()[e];
     if(el.rectangle != ep->rectangle)
       continue;
-    // Flat distance from the EP to the element, in element sizes (512 ticks).
-    const auto gap = [](std::int64_t p, std::int64_t lo, std::int64_t hi) { return std::max({lo - p, p - hi, std::int64_t(0)}); };
-    const std::int64_t d = std::max(gap(ep->point[0], el.box.x0, el.box.x1), gap(ep->point[1], el.box.y0, el.box.y1)) / 512;
+    const double dx = 0.5 * double(el.box.x0 + el.box.x1) - double(ep->point[0]);
+    const double dy = 0.5 * double(el.box.y0 + el.box.y1) - double(ep->point[1]);
     report.error.worst_normal_cell = e;
     const std::string why = TSF::internal::tolerance_miss_explanation(report, cone);
-    if(d <= 2)
+    if(std::hypot(dx, dy) <= 2 * 512)
     {
       ++near;
       EXPECT_NE(why.find("next to an extraordinary point of valence 8"), std::string::npos) << why;

@@ -126,27 +126,22 @@ std::vector<Chart_point> transfer_chart(const Conformal_net<Mesh>& net, const Th
 /// When a tolerance was missed: whether the mesh's own facets (Fitting_report::faceting) explain
 /// it, and where the worst normal cell is, how large and how many mesh samples are nearest to it.
 /// Empty when both tolerances were met.
-/// The valence of an interior extraordinary point at a corner of the element's rectangle within
-/// two element sizes of the element (flat), or 0. On genus >= 2 these are the zeros of the form,
-/// where the worst normal cells of eight lie (design notes).
-inline int extraordinary_point_valence_near(const Rectangle_complex& complex, const T_mesh::Element& el)
+/// The valence of an interior extraordinary point within `reach` of `p` on the surface, or 0. On
+/// genus >= 2 these are the zeros of the form, where the worst normal cells of eight lie (design
+/// notes).
+template <typename GeomTraits>
+int extraordinary_point_valence_near(const T_spline_surface<GeomTraits>& surface, const typename GeomTraits::Point_3& p,
+                                     double reach)
 {
-  const T_mesh::Box& b = el.box;
-  const Rectangle_complex::Length reach = 2 * std::max(b.x1 - b.x0, b.y1 - b.y0);
-  const Rectangle_complex::Length w = complex.width(el.rectangle), h = complex.height(el.rectangle);
-  for(const Lattice_point& p : {Lattice_point{{0, 0}}, Lattice_point{{w, 0}}, Lattice_point{{0, h}}, Lattice_point{{w, h}}})
+  const Rectangle_complex& complex = surface.complex();
+  for(const Rectangle_complex::Layout_vertex& v : complex.layout_vertices())
   {
-    const Rectangle_complex::Length dx = std::max({b.x0 - p[0], p[0] - b.x1, Rectangle_complex::Length(0)});
-    const Rectangle_complex::Length dy = std::max({b.y0 - p[1], p[1] - b.y1, Rectangle_complex::Length(0)});
-    if(std::max(dx, dy) > reach)
+    if(!v.is_extraordinary || v.on_boundary || v.incidences.empty())
       continue;
-    const std::optional<std::size_t> v = complex.layout_vertex_at(el.rectangle, p);
-    if(v)
-    {
-      const Rectangle_complex::Layout_vertex& lv = complex.layout_vertices()[*v];
-      if(lv.is_extraordinary && !lv.on_boundary)
-        return lv.valence;
-    }
+    const Rectangle_complex::Incidence& at = v.incidences.front();
+    const auto q = surface.point(at.rectangle, double(at.point[0]) * surface.unit(), double(at.point[1]) * surface.unit());
+    if(CGAL::to_double(CGAL::squared_distance(p, q)) <= reach * reach)
+      return v.valence;
   }
   return 0;
 }
@@ -182,7 +177,7 @@ std::string tolerance_miss_explanation(const Fitting_report& report, const T_spl
     const std::size_t samples =
         e.worst_normal_cell < e.patches.size() ? e.patches[e.worst_normal_cell].mesh_samples : std::size_t(0);
     out << ", " << width << " x " << height << " on the surface, nearest to " << samples << " mesh samples";
-    const int valence = extraordinary_point_valence_near(surface.complex(), el);
+    const int valence = extraordinary_point_valence_near(surface, c, 2 * std::max(width, height));
     if(valence > 0)
       out << ", next to an extraordinary point of valence " << valence << " (a zero of the holomorphic form: the "
           << "chart squeezes the mesh there, so few samples hold the surface, and the sectors meet there with C0 only)";
