@@ -23,7 +23,6 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
-#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -123,9 +122,6 @@ std::vector<Chart_point> transfer_chart(const Conformal_net<Mesh>& net, const Th
   return chart;
 }
 
-/// When a tolerance was missed: whether the mesh's own facets (Fitting_report::faceting) explain
-/// it, and where the worst normal cell is, how large and how many mesh samples are nearest to it.
-/// Empty when both tolerances were met.
 /// The valence of an interior extraordinary point within `reach` of `p` on the surface, or 0. On
 /// genus >= 2 these are the zeros of the form, where the worst normal cells of eight lie (design
 /// notes).
@@ -146,6 +142,9 @@ int extraordinary_point_valence_near(const T_spline_surface<GeomTraits>& surface
   return 0;
 }
 
+/// When a tolerance was missed: whether the mesh's own facets (Fitting_report::faceting) explain
+/// it, and where the worst normal cell is, how large, how many mesh samples are nearest to it and
+/// whether an extraordinary point is next to it. Empty when both tolerances were met.
 template <typename GeomTraits>
 std::string tolerance_miss_explanation(const Fitting_report& report, const T_spline_surface<GeomTraits>& surface)
 {
