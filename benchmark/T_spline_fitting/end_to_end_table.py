@@ -69,7 +69,7 @@ def main():
                     continue
                 name += f" (Loop {steps})"
             for position, normal in tolerances:
-                base = os.path.join(scratch, f"{os.path.splitext(name)[0]}_{position}")
+                base = os.path.join(scratch, f"{os.path.splitext(os.path.basename(mesh))[0]}_{position}")
                 command = [tspline_fit, mesh, "--quiet", "--force", "--output", base,
                            "--position-tolerance", str(position), "--normal-tolerance", str(normal)]
                 start = time.perf_counter()
