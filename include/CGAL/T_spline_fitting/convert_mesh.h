@@ -130,9 +130,10 @@ int extraordinary_point_valence_near(const T_spline_surface<GeomTraits>& surface
                                      double reach)
 {
   const Rectangle_complex& complex = surface.complex();
-  for(const Rectangle_complex::Layout_vertex& v : complex.layout_vertices())
+  for(std::size_t i : complex.extraordinary_points())
   {
-    if(!v.is_extraordinary || v.on_boundary || v.incidences.empty())
+    const Rectangle_complex::Layout_vertex& v = complex.layout_vertices()[i];
+    if(v.on_boundary || v.incidences.empty())
       continue;
     const Rectangle_complex::Incidence& at = v.incidences.front();
     const auto q = surface.point(at.rectangle, double(at.point[0]) * surface.unit(), double(at.point[1]) * surface.unit());
