@@ -37,7 +37,7 @@ double seconds_since(std::chrono::steady_clock::time_point t)
 bool read_input(const Options& opt, Mesh& mesh, TSF::Mesh_check_result& checked, double& seconds)
 {
   const auto start = std::chrono::steady_clock::now();
-  checked = TSF::read_and_check_mesh(opt.input, mesh);
+  checked = TSF::read_and_check_mesh(opt.input, mesh, TSF::parameters::flatten_spikes(opt.flatten_spikes));
   seconds = seconds_since(start);
   if(checked.is_valid())
     return true;

@@ -17,7 +17,7 @@ const char* const version = "0.1.0";
 struct Options
 {
   enum Mode { INFO, LAYOUT_ONLY, CONVERT } mode = CONVERT;
-  bool json = false, force = false, quiet = false;
+  bool json = false, force = false, quiet = false, flatten_spikes = false;
   double position_tolerance = 0.002, normal_tolerance = 0.1;
   std::size_t max_control_points = 200000;
   std::string input, output;
@@ -42,6 +42,10 @@ inline void print_help(std::ostream& out)
          "  --output BASE           base name of the output files (default: the input's name\n"
          "                          without extension, in the current folder)\n"
          "  --force                 replace existing output files (default: refuse, exit 1)\n"
+         "  --flatten-spikes        move every spike of the input (a vertex standing steeply out\n"
+         "                          of the plane of its neighbours) onto that plane before the\n"
+         "                          conversion; the surface is then measured against the\n"
+         "                          flattened mesh (default: keep the input as it is)\n"
          "  --layout-only           stop after the conformal net: write BASE.report.json and\n"
          "                          BASE.layout.svg (a picture of the rectangles)\n"
          "  --info                  check and repair the input, print its facts (size, components,\n"
@@ -94,6 +98,7 @@ inline int parse_arguments(int argc, char** argv, Options& opt)
     else if(a == "--layout-only") layout = true;
     else if(a == "--force") opt.force = true;
     else if(a == "--quiet") opt.quiet = true;
+    else if(a == "--flatten-spikes") opt.flatten_spikes = true;
     else if(a == "--output") { if(!value(opt.output)) return EXIT_USAGE; }
     else if(a == "--position-tolerance")
     {

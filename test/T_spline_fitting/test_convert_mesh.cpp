@@ -214,6 +214,38 @@ TEST(ConvertMesh, MissedNormalToleranceNamesTheWorstCellAndItsSamples)
   EXPECT_EQ(TSF::internal::tolerance_miss_explanation(report, plane), "");
 }
 
+// A missed position tolerance with spikes in the mesh higher than it: the explanation counts
+// them, gives the highest, and says when the largest distance is at one of them.
+TEST(ConvertMesh, MissedPositionToleranceNamesTheSpikes)
+{
+  TSF::Mesh_faceting faceting;
+  faceting.spikes = 3;
+  TSF::Mesh_faceting::Spike high, low;
+  high.point = {{1, 2, 3}};
+  high.height = 0.005;
+  low.point = {{4, 5, 6}};
+  low.height = 0.001;
+  faceting.highest_spikes = {high, low};
+  TSF::Fitting_error e;
+  e.bbox_diagonal = 2;
+  e.relative_max_distance_mesh_to_surface = 0.004;
+  e.worst_mesh_sample.point = {{1.001, 2, 3}};
+
+  std::string why = TSF::internal::spike_explanation(faceting, e, 0.002);
+  EXPECT_NE(why.find("the mesh has 3 spikes"), std::string::npos) << why;
+  EXPECT_NE(why.find("1 of them higher than the tolerance, the highest 0.5% of the diagonal at (1, 2, 3)"),
+            std::string::npos) << why;
+  EXPECT_NE(why.find("the largest distance is at the spike at (1, 2, 3)"), std::string::npos) << why;
+  EXPECT_NE(why.find("smooth or remove the spikes"), std::string::npos) << why;
+
+  e.worst_mesh_sample.point = {{1.02, 2, 3}}; // farther from the tip than its height (0.01)
+  why = TSF::internal::spike_explanation(faceting, e, 0.002);
+  EXPECT_NE(why.find("the mesh has 3 spikes"), std::string::npos) << why;
+  EXPECT_EQ(why.find("the largest distance is at"), std::string::npos) << why;
+
+  EXPECT_EQ(TSF::internal::spike_explanation(faceting, e, 0.006), "");
+}
+
 // On genus >= 2 the worst normal cells can sit at the zeros of the form (eight): the explanation
 // names the extraordinary point when it lies within twice the worst cell's size on the surface.
 TEST(ConvertMesh, MissedNormalToleranceNamesANearbyExtraordinaryPoint)

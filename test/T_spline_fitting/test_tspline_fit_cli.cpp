@@ -1,10 +1,13 @@
-// tspline_fit as a user meets it: help, version, usage errors, the facts table and the JSON.
+// tspline_fit as a user meets it: help, version, usage errors, the facts table and the JSON, the
+// opt-in spike flattening.
 #include <CGAL/T_spline_fitting/internal/Json.h>
 
 #include "test_support.h"
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -18,7 +21,7 @@ TEST(TsplineFitCli, HelpDocumentsEveryOption)
   const std::string dir = tsf_test::scratch_dir();
   const auto r = run_command(tspline_fit() + " --help", dir);
   EXPECT_EQ(r.exit_code, 0);
-  for(const char* opt : {"--info", "--json", "--help", "--version", "Exit codes"})
+  for(const char* opt : {"--info", "--json", "--help", "--version", "--flatten-spikes", "Exit codes"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
   EXPECT_EQ(run_command(tspline_fit() + " --version", dir).exit_code, 0);
 }
@@ -69,6 +72,33 @@ TEST(TsplineFitCli, InfoJsonHasTheDocumentedKeys)
   EXPECT_EQ(j.at("orientation").as_string(), "outward");
   EXPECT_NEAR(j.at("bbox_diagonal").as_number(), 253.0987651024881, 1e-9);
   EXPECT_EQ(j.at("repairs").at("merged_duplicate_vertices").as_number(), 0);
+}
+
+// A 4 x 4 grid of the unit square with its centre vertex lifted by 0.2 (a slope of 0.70 over
+// its six neighbours): --flatten-spikes moves it back, and the facts count it.
+TEST(TsplineFitCli, FlattenSpikesIsAnOptInRepair)
+{
+  const std::string dir = tsf_test::scratch_dir();
+  std::ostringstream off;
+  off << "OFF\n25 32 0\n";
+  for(int j = 0; j <= 4; ++j)
+    for(int i = 0; i <= 4; ++i)
+      off << 0.25 * i << " " << 0.25 * j << " " << (i == 2 && j == 2 ? 0.2 : 0.) << "\n";
+  for(int j = 0; j < 4; ++j)
+    for(int i = 0; i < 4; ++i)
+    {
+      const int a = 5 * j + i;
+      off << "3 " << a << " " << a + 1 << " " << a + 6 << "\n3 " << a << " " << a + 6 << " " << a + 5 << "\n";
+    }
+  const std::string mesh = dir + "/spike.off";
+  std::ofstream(mesh) << off.str();
+  for(const bool flatten : {false, true})
+  {
+    const auto r = run_command(tspline_fit() + " --info --json " + (flatten ? "--flatten-spikes '" : "'") + mesh + "'", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const Json j = Json::parse(r.out);
+    EXPECT_EQ(j.at("repairs").at("flattened_spikes").as_number(), flatten ? 1 : 0) << r.out;
+  }
 }
 
 namespace {

@@ -97,6 +97,17 @@ inline internal::Json to_json(const Fitting_report& r)
     f["normal_max"] = r.faceting->normal_max;
     f["sagitta_percentile_99"] = r.faceting->sagitta_percentile_99;
     f["sagitta_max"] = r.faceting->sagitta_max;
+    f["spikes"] = r.faceting->spikes;
+    Json highest = Json::array();
+    for(const Mesh_faceting::Spike& spike : r.faceting->highest_spikes)
+    {
+      Json one = Json::object();
+      one["point"] = Json::array_of(spike.point);
+      one["height"] = spike.height;
+      one["slope"] = spike.slope;
+      highest.push_back(one);
+    }
+    f["highest_spikes"] = highest;
     in["faceting"] = f;
   }
   in["checks"] = to_json(r.input);

@@ -77,11 +77,14 @@ struct Repair_counts
   std::size_t split_non_manifold_vertices = 0;
   std::size_t reoriented_faces = 0;           ///< flipped to agree with their neighbours
   std::size_t flipped_inward_components = 0;  ///< closed components turned outward
+  std::size_t flattened_spikes = 0;           ///< only when asked (flatten_spikes.h)
+  double largest_spike_move = 0;              ///< of a flattened spike, relative to the bounding-box diagonal
 
   std::size_t total() const
   {
     return merged_duplicate_vertices + removed_isolated_vertices + removed_degenerate_faces + removed_duplicate_faces +
-           triangulated_polygons + split_non_manifold_vertices + reoriented_faces + flipped_inward_components;
+           triangulated_polygons + split_non_manifold_vertices + reoriented_faces + flipped_inward_components +
+           flattened_spikes;
   }
 };
 
@@ -159,6 +162,9 @@ inline internal::Json to_json(const Topology_facts& f)
   r["split_non_manifold_vertices"] = f.repairs.split_non_manifold_vertices;
   r["reoriented_faces"] = f.repairs.reoriented_faces;
   r["flipped_inward_components"] = f.repairs.flipped_inward_components;
+  r["flattened_spikes"] = f.repairs.flattened_spikes;
+  if(f.repairs.flattened_spikes > 0)
+    r["largest_spike_move"] = f.repairs.largest_spike_move;
   j["repairs"] = r;
 
   Json comps = Json::array();
@@ -228,7 +234,8 @@ inline std::string to_table(const Topology_facts& f)
                            {"triangulated polygons", r.triangulated_polygons},
                            {"split non-manifold vertices", r.split_non_manifold_vertices},
                            {"re-oriented faces", r.reoriented_faces},
-                           {"flipped inward components", r.flipped_inward_components}});
+                           {"flipped inward components", r.flipped_inward_components},
+                           {"flattened spikes (asked for)", r.flattened_spikes}});
   return out.str();
 }
 

@@ -143,6 +143,43 @@ int extraordinary_point_valence_near(const T_spline_surface<GeomTraits>& surface
   return 0;
 }
 
+/// When the position tolerance was missed: the spikes of the mesh higher than it (a smooth
+/// surface within the tolerance of such a tip bends as steeply as the spike, against the normal
+/// tolerance), and whether the largest distance is at one of them. Empty without such spikes.
+inline std::string spike_explanation(const Mesh_faceting& faceting, const Fitting_error& e, double position_tolerance)
+{
+  std::size_t high = 0;
+  for(const Mesh_faceting::Spike& s : faceting.highest_spikes)
+    high += s.height > position_tolerance ? 1 : 0;
+  if(high == 0)
+    return std::string();
+  const Mesh_faceting::Spike& top = faceting.highest_spikes.front();
+  std::ostringstream out;
+  out.precision(3);
+  out << "; the mesh has " << faceting.spikes << " spike" << (faceting.spikes == 1 ? "" : "s")
+      << " (vertices standing steeply out of the plane of their neighbours), " << high
+      << (high == faceting.highest_spikes.size() && high < faceting.spikes ? " or more" : "")
+      << " of them higher than the tolerance, the highest " << 100 * top.height << "% of the diagonal at ("
+      << top.point[0] << ", " << top.point[1] << ", " << top.point[2] << ")";
+  // The largest distance at a spike: within the spike's height of its tip.
+  for(const Mesh_faceting::Spike& s : faceting.highest_spikes)
+  {
+    const auto& p = e.worst_mesh_sample.point;
+    const double d = std::sqrt((p[0] - s.point[0]) * (p[0] - s.point[0]) + (p[1] - s.point[1]) * (p[1] - s.point[1]) +
+                               (p[2] - s.point[2]) * (p[2] - s.point[2]));
+    if(e.relative_max_distance_mesh_to_surface > position_tolerance && d <= s.height * e.bbox_diagonal)
+    {
+      out << "; the largest distance is at the spike at (" << s.point[0] << ", " << s.point[1] << ", " << s.point[2]
+          << ")";
+      break;
+    }
+  }
+  out << ": a smooth surface follows a spike only by bending as steeply as it does, against the normal tolerance; "
+      << "smooth or remove the spikes (tspline_fit --flatten-spikes, or the named parameter flatten_spikes of "
+      << "read_and_check_mesh()), or loosen the position tolerance";
+  return out.str();
+}
+
 /// When a tolerance was missed: whether the mesh's own facets (Fitting_report::faceting) explain
 /// it, and where the worst normal cell is, how large, how many mesh samples are nearest to it and
 /// whether an extraordinary point is next to it. Empty when both tolerances were met.
@@ -158,6 +195,8 @@ std::string tolerance_miss_explanation(const Fitting_report& report, const T_spl
         << "% of the diagonal from the smooth surface through their ends, so no smooth surface comes closer than "
         << "about " << 50 * report.faceting->sagitta_max << "% to both their ends and their midpoints: a finer or "
         << "smoother input mesh, or larger tolerances, are needed";
+  if(e.relative_Hausdorff_distance > report.position_tolerance && report.faceting)
+    out << spike_explanation(*report.faceting, e, report.position_tolerance);
   if(e.max_cell_normal_error > report.normal_tolerance && e.worst_normal_cell < surface.number_of_bezier_elements())
   {
     const T_mesh::Element& el = surface.mesh().elements()[e.worst_normal_cell];

@@ -10,6 +10,7 @@
 #include <CGAL/T_spline_fitting/Input_problem.h>
 #include <CGAL/T_spline_fitting/Polygon_soup.h>
 #include <CGAL/T_spline_fitting/Topology_facts.h>
+#include <CGAL/T_spline_fitting/flatten_spikes.h>
 #include <CGAL/T_spline_fitting/named_parameters.h>
 #include <CGAL/T_spline_fitting/IO/read_polygon_soup.h>
 #include <CGAL/T_spline_fitting/internal/Signed_volume.h>
@@ -163,7 +164,9 @@ void compute_topology_facts(const TriangleMesh& tm, Topology_facts& facts,
 /// \tparam TriangleMesh a model of `MutableFaceGraph` (e.g. `CGAL::Surface_mesh<Point_3>`)
 /// \param soup the points and polygons as read, with their source lines for messages
 /// \param tm receives the repaired triangle mesh (cleared first)
-/// \param np optional named parameters among `vertex_point_map`, `geom_traits`
+/// \param np optional named parameters among `vertex_point_map`, `geom_traits` and
+///        `flatten_spikes` (bool, default false: move every spike onto the plane of its
+///        neighbours, see flatten_spikes.h; it changes the geometry, so it is applied only when asked)
 template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
 Mesh_check_result check_and_repair_polygon_soup(Polygon_soup soup, TriangleMesh& tm,
                                                 const NamedParameters& np = parameters::default_values())
@@ -241,6 +244,13 @@ Mesh_check_result check_and_repair_polygon_soup(Polygon_soup soup, TriangleMesh&
       clear(tm);
       return result;
     }
+  }
+
+  if(choose_parameter(get_parameter(np, internal_np::flatten_spikes), false))
+  {
+    const Spike_flattening flattening = flatten_spikes(tm, vpm);
+    facts.repairs.flattened_spikes = flattening.flattened;
+    facts.repairs.largest_spike_move = flattening.largest_move;
   }
 
   compute_topology_facts(tm, facts, CGAL::parameters::vertex_point_map(vpm).geom_traits(gt));

@@ -13,6 +13,12 @@
 //   arc of normal curvature k over a chord of length l has sagitta k l^2 / 8, and
 //   (n_b - n_a) . (b - a) = k l^2 to first order); a smooth surface can at best split that, so
 //   half the largest sagitta is about the smallest two-sided distance any smooth fit reaches.
+// - Spikes: a vertex that stands out of the plane of its neighbours, steeply, while the
+//   neighbours themselves lie nearly in that plane (a scanning or modelling defect: the tip of a
+//   thin pyramid). A smooth surface within the position tolerance of its tip has to bend as
+//   steeply as the spike, while the vertex normals around it say that the surface is flat there,
+//   so the two tolerances cannot both hold near a spike higher than the position tolerance.
+//   Cube corners and creases are not spikes: there the neighbours bend with the vertex.
 
 #ifndef CGAL_T_SPLINE_FITTING_MESH_FACETING_H
 #define CGAL_T_SPLINE_FITTING_MESH_FACETING_H
@@ -23,12 +29,14 @@
 #include <CGAL/Named_function_parameters.h>
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -38,7 +46,7 @@ namespace T_spline_fitting {
 /// of the normals of its corners (each the area-weighted mean of the normals of the faces around
 /// it): its mean, 90th percentile and maximum over the faces (degenerate faces left out).
 /// Positions: the sagitta |(n_b - n_a) . (b - a)| / 8 of every edge, with the corner normals n,
-/// relative to the bounding-box diagonal: its 99th percentile and maximum.
+/// relative to the bounding-box diagonal: its 99th percentile and maximum. Spikes: see Spike.
 struct Mesh_faceting
 {
   double normal_mean = 0;
@@ -47,6 +55,21 @@ struct Mesh_faceting
   double sagitta_percentile_99 = 0; ///< relative to the bounding-box diagonal
   double sagitta_max = 0;           ///< relative to the bounding-box diagonal
   std::size_t faces = 0;            ///< faces behind the normal figures
+
+  /// A vertex whose height h over the least-squares plane of its neighbours is at least
+  /// `spike_slope` times their mean distance r from their centroid, while they lie within
+  /// `spike_ring_flatness` h (root mean square) of that plane. Border vertices and vertices with
+  /// fewer than 4 neighbours are left out.
+  struct Spike
+  {
+    std::array<double, 3> point{{0, 0, 0}};
+    double height = 0; ///< h relative to the bounding-box diagonal
+    double slope = 0;  ///< h / r
+  };
+  static constexpr double spike_slope = 0.4;
+  static constexpr double spike_ring_flatness = 0.2;
+  std::size_t spikes = 0;
+  std::vector<Spike> highest_spikes; ///< the highest ones (at most 10), highest first
 };
 
 namespace internal {
@@ -61,6 +84,50 @@ inline double largest_and_percentile(std::vector<double>& values, double share, 
   std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(k), values.end());
   percentile = values[k];
   return *std::max_element(values.begin(), values.end());
+}
+
+/// Vertex v as a spike (Mesh_faceting::Spike), if it is one; `foot`, if given, receives the
+/// point of the neighbours' plane below it.
+template <typename TriangleMesh, typename VertexPointMap>
+std::optional<Mesh_faceting::Spike> spike_at(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
+                                             const TriangleMesh& mesh, const VertexPointMap& vpm, double diagonal,
+                                             Eigen::Vector3d* foot = nullptr)
+{
+  auto to_eigen = [&](const auto& q) {
+    return Eigen::Vector3d(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+  };
+  if(halfedge(v, mesh) == boost::graph_traits<TriangleMesh>::null_halfedge()) // isolated
+    return std::nullopt;
+  std::vector<Eigen::Vector3d> ring;
+  for(auto h : halfedges_around_target(halfedge(v, mesh), mesh))
+    ring.push_back(to_eigen(get(vpm, source(h, mesh))));
+  if(ring.size() < 4) // three neighbours always lie in a plane: a cube's corner would count
+    return std::nullopt;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for(const auto& q : ring)
+    centroid += q / double(ring.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  double radius = 0;
+  for(const auto& q : ring)
+  {
+    covariance += (q - centroid) * (q - centroid).transpose();
+    radius += (q - centroid).norm() / double(ring.size());
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+  const Eigen::Vector3d normal = eigen.eigenvectors().col(0); // of the smallest eigenvalue
+  const Eigen::Vector3d p = to_eigen(get(vpm, v));
+  const double offset = (p - centroid).dot(normal), height = std::abs(offset);
+  const double flatness = std::sqrt(std::max(0., eigen.eigenvalues()[0]) / double(ring.size())); // RMS off the plane
+  if(!(radius > 0) || height < Mesh_faceting::spike_slope * radius ||
+     flatness > Mesh_faceting::spike_ring_flatness * height)
+    return std::nullopt;
+  if(foot)
+    *foot = p - offset * normal;
+  Mesh_faceting::Spike spike;
+  spike.point = {{p[0], p[1], p[2]}};
+  spike.height = height / diagonal;
+  spike.slope = height / radius;
+  return spike;
 }
 
 } // namespace internal
@@ -138,6 +205,20 @@ Mesh_faceting mesh_faceting(const TriangleMesh& mesh, const NamedParameters& np 
   double p99 = 0;
   result.sagitta_max = internal::largest_and_percentile(sagitta, 0.99, p99);
   result.sagitta_percentile_99 = p99;
+
+  for(auto v : vertices(mesh))
+  {
+    if(diagonal > 0 && !CGAL::is_border(v, mesh))
+      if(auto spike = internal::spike_at(v, mesh, vpm, diagonal))
+      {
+        ++result.spikes;
+        result.highest_spikes.push_back(*spike);
+      }
+  }
+  std::sort(result.highest_spikes.begin(), result.highest_spikes.end(),
+            [](const Mesh_faceting::Spike& a, const Mesh_faceting::Spike& b) { return a.height > b.height; });
+  if(result.highest_spikes.size() > 10)
+    result.highest_spikes.resize(10);
   return result;
 }
 

@@ -25,6 +25,9 @@ CGAL_TSF_add_named_parameter(layout_method_t, layout_method, layout_method)
 CGAL_TSF_add_named_parameter(layout_rotation_t, layout_rotation, layout_rotation)
 // Conformal net, motorcycle graph: how many angles (k - 1/2) pi / (2 n), k = 1..n, are tried when no rotation is given.
 CGAL_TSF_add_named_parameter(number_of_layout_rotations_t, number_of_layout_rotations, number_of_layout_rotations)
+// Input repair (check_and_repair_polygon_soup, read_and_check_mesh): move spikes onto the plane of
+// their neighbours (flatten_spikes.h); off unless asked.
+CGAL_TSF_add_named_parameter(flatten_spikes_t, flatten_spikes, flatten_spikes)
 // Fitting (fit_T_spline_on_layout): size cap, then expert overrides of the data weights, the
 // reweighting and the refinement strategy.
 CGAL_TSF_add_named_parameter(max_control_points_t, max_control_points, max_control_points)
