@@ -13,7 +13,7 @@
 
 #include <CGAL/T_spline_fitting/mesh_faceting.h>
 
-#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/boost/graph/iterator.h>
 
 #include <Eigen/Core>
@@ -43,23 +43,15 @@ Spike_flattening flatten_spikes(TriangleMesh& mesh, VertexPointMap vpm)
 {
   typedef typename boost::property_traits<VertexPointMap>::value_type Point_3;
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(HUGE_VAL), hi = -lo;
-  for(vertex_descriptor v : vertices(mesh))
-  {
-    const Point_3& p = get(vpm, v);
-    const Eigen::Vector3d q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-    lo = lo.cwiseMin(q);
-    hi = hi.cwiseMax(q);
-  }
   Spike_flattening result;
-  const double diagonal = (hi - lo).norm();
-  if(!(diagonal > 0))
+  const Bbox_3 box = Polygon_mesh_processing::bbox(mesh, CGAL::parameters::vertex_point_map(vpm));
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  if(num_vertices(mesh) == 0 || !(diagonal > 0))
     return result;
   std::vector<std::pair<vertex_descriptor, Point_3>> moves;
   for(vertex_descriptor v : vertices(mesh))
   {
-    if(CGAL::is_border(v, mesh))
-      continue;
     Eigen::Vector3d foot;
     if(const auto spike = internal::spike_at(v, mesh, vpm, diagonal, &foot))
     {

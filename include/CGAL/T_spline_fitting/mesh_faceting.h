@@ -86,8 +86,8 @@ inline double largest_and_percentile(std::vector<double>& values, double share, 
   return *std::max_element(values.begin(), values.end());
 }
 
-/// Vertex v as a spike (Mesh_faceting::Spike), if it is one; `foot`, if given, receives the
-/// point of the neighbours' plane below it.
+/// Vertex v as a spike (Mesh_faceting::Spike), if it is one (never on the border); `foot`, if
+/// given, receives the point of the neighbours' plane below it.
 template <typename TriangleMesh, typename VertexPointMap>
 std::optional<Mesh_faceting::Spike> spike_at(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
                                              const TriangleMesh& mesh, const VertexPointMap& vpm, double diagonal,
@@ -96,7 +96,7 @@ std::optional<Mesh_faceting::Spike> spike_at(typename boost::graph_traits<Triang
   auto to_eigen = [&](const auto& q) {
     return Eigen::Vector3d(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
   };
-  if(halfedge(v, mesh) == boost::graph_traits<TriangleMesh>::null_halfedge()) // isolated
+  if(halfedge(v, mesh) == boost::graph_traits<TriangleMesh>::null_halfedge() || CGAL::is_border(v, mesh))
     return std::nullopt;
   std::vector<Eigen::Vector3d> ring;
   for(auto h : halfedges_around_target(halfedge(v, mesh), mesh))
@@ -207,14 +207,11 @@ Mesh_faceting mesh_faceting(const TriangleMesh& mesh, const NamedParameters& np 
   result.sagitta_percentile_99 = p99;
 
   for(auto v : vertices(mesh))
-  {
-    if(diagonal > 0 && !CGAL::is_border(v, mesh))
-      if(auto spike = internal::spike_at(v, mesh, vpm, diagonal))
-      {
-        ++result.spikes;
-        result.highest_spikes.push_back(*spike);
-      }
-  }
+    if(auto spike = diagonal > 0 ? internal::spike_at(v, mesh, vpm, diagonal) : std::nullopt)
+    {
+      ++result.spikes;
+      result.highest_spikes.push_back(*spike);
+    }
   std::sort(result.highest_spikes.begin(), result.highest_spikes.end(),
             [](const Mesh_faceting::Spike& a, const Mesh_faceting::Spike& b) { return a.height > b.height; });
   if(result.highest_spikes.size() > 10)
