@@ -208,6 +208,10 @@ TEST(ConvertMesh, MissedNormalToleranceNamesTheWorstCellAndItsSamples)
   ASSERT_NE(coarse, std::string::npos) << why;
   EXPECT_LT(coarse, why.find("larger tolerances, are needed")) << why;
   EXPECT_LT(why.find("larger tolerances, are needed"), worst) << why;
+  // Not when the surface is already closer than the floor the bow gives.
+  report.error.relative_Hausdorff_distance = 0.003;
+  why = TSF::internal::tolerance_miss_explanation(report, plane);
+  EXPECT_EQ(why.find("the mesh is coarse"), std::string::npos) << why;
 
   report.error.relative_Hausdorff_distance = 0.001;
   report.error.max_cell_normal_error = 0.05;

@@ -1,7 +1,8 @@
 // The fitting stage (fit_T_spline_on_layout): a surface of the spline space is recovered, the
 // torus of revolution converges and the honest measurement agrees with the analytic distance,
 // a control-point cap gives converged = false with the best surface kept, the adaptive fit
-// against the uniform tensor-product baseline on a bump, and a real mesh through the conformal net.
+// against the uniform tensor-product baseline on a bump, a flat band spanned by long triangles,
+// and a real mesh through the conformal net.
 #include <CGAL/T_spline_fitting/conformal_net.h>
 #include <CGAL/T_spline_fitting/fit_T_spline.h>
 #include <CGAL/T_spline_fitting/mesh_checks.h>
@@ -285,6 +286,93 @@ TEST(FitTSpline, DISABLED_KittenThroughTheConformalNetConverges)
   EXPECT_TRUE(f.converged) << f.message;
   EXPECT_LE(f.error.relative_Hausdorff_distance, 0.002);
   EXPECT_LE(f.error.max_cell_normal_error, 0.1);
+}
+
+namespace {
+
+// A trough over [0, 4] x [0, 1]: a flat band 1 wide between two walls of slope 1/2 that start
+// with fillets of radius 0.3, the band spanned by triangles ten times longer than the mesh's
+// other edges, as on the flat bottom of a jug. Its vertices leave the band's inside to the
+// regularisation, and a surface through them alone sags there (it continues the walls' bending;
+// botijo's bottom was 4.8% off).
+double trough_height(double x)
+{
+  const double d = std::abs(x - 2) - 0.5, r = 0.3;
+  return d <= 0 ? 0. : d <= r ? d * d / (4 * r) : 0.5 * d - r / 4;
+}
+
+Parameterized_mesh trough()
+{
+  Parameterized_mesh p;
+  p.complex = TSF::Rectangle_complex(1.0 / 1048576);
+  const TSF::Rectangle_complex::Length wt = p.complex.ticks(4), ht = p.complex.ticks(1);
+  TSF::make_rectangle_complex(wt, ht, p.complex);
+  const double w = double(wt) * p.complex.unit(), h = double(ht) * p.complex.unit();
+  // Columns every 0.1 on the walls, none inside the band [1.5, 2.5].
+  tsf_test::make_chart_grid(
+      p, 31, 10, false, false, 0, [&](int i) { return w / 4 * (i <= 15 ? 0.1 * i : 2.5 + 0.1 * (i - 16)); },
+      [&](int j) { return h * j / 10; }, [&](double x, double y) { return Fit_kernel::Point_3(x, y, trough_height(x)); });
+  return p;
+}
+
+// The distance from (x, z) to the trough's profile, on a dense polyline of it.
+double distance_to_trough(double x, double z)
+{
+  double best = HUGE_VAL;
+  for(int i = 0; i <= 8000; ++i)
+  {
+    const double t = 4.0 * i / 8000;
+    best = std::min(best, std::hypot(x - t, z - trough_height(t)));
+  }
+  return best;
+}
+
+} // namespace
+
+TEST(FitTSpline, AFlatBandSpannedByLongTrianglesIsHeldBySamplesInsideThem)
+{
+  const Parameterized_mesh t = trough();
+  // Pieces about two typical edges long, from six typical edges on, at most 12 splits.
+  EXPECT_EQ(I::large_face_subdivisions(1.005, 0.1), 5);
+  EXPECT_EQ(I::large_face_subdivisions(0.5, 0.1), 1);
+  EXPECT_EQ(I::large_face_subdivisions(100, 0.1), 12);
+  // The band's 20 faces are 1.005 long, against a median edge a little above 0.1 (the walls' edges
+  // are 0.1 long in the plane, longer in space): split 4 times, 16 samples each, on the face and
+  // sharing its area.
+  const I::Fitting_samples samples = samples_of(t);
+  std::size_t inner = 0;
+  double inner_weight = 0, off_band = 0;
+  for(const I::Position_sample& p : samples.positions)
+    if(!p.vertex && !p.on_border)
+    {
+      ++inner;
+      inner_weight += p.weight;
+      off_band = std::max({off_band, std::abs(p.point.z()), 1.5 - p.point.x(), p.point.x() - 2.5});
+      // At its own chart point: the chart is (x, y) scaled by w / 4.
+      EXPECT_NEAR(p.u, p.point.x() * double(t.complex.width(0)) * t.complex.unit() / 4, 1e-12);
+    }
+  EXPECT_EQ(inner, 20u * 16u);
+  EXPECT_NEAR(inner_weight, 1.0, 1e-12);
+  EXPECT_LE(off_band, 1e-12);
+
+  Surface s;
+  const TSF::Fitting_result f = TSF::fit_T_spline_on_layout(t.mesh, t.complex, t.chart, s,
+                                                            TSF::parameters::position_tolerance(0.001).normal_tolerance(1.0));
+  print("trough with a band of long triangles at 0.1%", f);
+  // Through the vertices alone: 0.187%, with 157 control points, stuck at the resolution of the mesh.
+  EXPECT_TRUE(f.converged) << f.message;
+  EXPECT_LE(f.error.relative_Hausdorff_distance, 0.001);
+  // Surface to trough, analytically, on a grid over the band and its fillets.
+  const double w = double(s.complex().width(0)) * s.unit(), h = double(s.complex().height(0)) * s.unit();
+  double sag = 0;
+  for(int i = 0; i <= 40; ++i)
+    for(int j = 0; j <= 10; ++j)
+    {
+      const Fit_kernel::Point_3 q = s.point(0, w / 4 * (1.2 + 0.04 * i), h * j / 10);
+      sag = std::max(sag, distance_to_trough(q.x(), q.z()));
+    }
+  std::cout << "surface to trough (analytic) " << sag / f.error.bbox_diagonal << "\n";
+  EXPECT_LE(sag / f.error.bbox_diagonal, 0.001);
 }
 
 // Wrong inputs give a message, not a crash.

@@ -189,8 +189,11 @@ std::string tolerance_miss_explanation(const Fitting_report& report, const T_spl
   const Fitting_error& e = report.error;
   std::ostringstream out;
   out.precision(3);
+  // Only when the surface is not already closer than that floor: the estimate takes the vertex
+  // normals for the smooth surface's, which overstates the bow of edges along a sharp edge.
   if(e.relative_Hausdorff_distance > report.position_tolerance && report.faceting &&
-     report.faceting->sagitta_max >= 2 * report.position_tolerance)
+     report.faceting->sagitta_max >= 2 * report.position_tolerance &&
+     e.relative_Hausdorff_distance >= 0.5 * report.faceting->sagitta_max)
     out << "; the mesh is coarse for this tolerance: its edges bow up to " << 100 * report.faceting->sagitta_max
         << "% of the diagonal from the smooth surface through their ends, so no smooth surface comes closer than "
         << "about " << 50 * report.faceting->sagitta_max << "% to both their ends and their midpoints: a finer or "

@@ -9,7 +9,10 @@
 //   triangle (3D edges against flat edges: the derivative targets X_u, X_v; translations between
 //   charts do not change it), turned into the tangent plane of that normal. A face gets no
 //   tangent sample when its chart triangle cannot be framed in one chart (see
-//   face_chart_frames.h), is degenerate, or is flipped against the face's orientation.
+//   face_chart_frames.h), is degenerate, or is flipped against the face's orientation;
+// - on faces much longer than the mesh's typical edge (a flat region closed by a few long
+//   triangles, like the bottom of a jug), position samples inside the face too, because the
+//   vertices alone leave its interior to the regularisation (see large_face_subdivisions()).
 
 #ifndef CGAL_T_SPLINE_FITTING_INTERNAL_FITTING_SAMPLES_H
 #define CGAL_T_SPLINE_FITTING_INTERNAL_FITTING_SAMPLES_H
@@ -70,6 +73,16 @@ struct Fitting_samples
   double flipped_area = 0;          ///< 3D area of the flipped faces
 };
 
+/// How many times to split the edges of a face whose longest edge is `longest` so that its pieces
+/// are about as long as two typical edges of the mesh (`median_edge`): 1 (no inner samples)
+/// unless the face is more than 6 typical edges long, and at most 12 (144 inner samples).
+inline int large_face_subdivisions(double longest, double median_edge)
+{
+  if(!(median_edge > 0) || !(longest > 6 * median_edge))
+    return 1;
+  return int(std::min(12.0, std::floor(longest / (2 * median_edge))));
+}
+
 /// Reads the samples; `chart[i]` is the chart point of the vertex of index i (by `vim`).
 template <typename TriangleMesh, typename VertexPointMap, typename VertexIndexMap>
 Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPointMap& vpm, const VertexIndexMap& vim,
@@ -107,6 +120,22 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
       corner_charts[f][std::size_t(k)] = chart[face_vertices[f][std::size_t(k)]];
   const std::vector<Face_frame> frames = face_chart_frames(complex, corner_charts);
   const std::vector<Eigen::Vector3d> vertex_normals = angle_weighted_vertex_normals(points, face_vertices);
+
+  std::vector<double> longest_edge(face_vertices.size()), edge_lengths;
+  for(std::size_t f = 0; f < face_vertices.size(); ++f)
+    for(int k = 0; k < 3; ++k)
+    {
+      const double l = (points[face_vertices[f][std::size_t((k + 1) % 3)]] - points[face_vertices[f][std::size_t(k)]]).norm();
+      longest_edge[f] = std::max(longest_edge[f], l);
+      edge_lengths.push_back(l);
+    }
+  double median_edge = 0;
+  if(!edge_lengths.empty())
+  {
+    std::nth_element(edge_lengths.begin(), edge_lengths.begin() + std::ptrdiff_t(edge_lengths.size() / 2), edge_lengths.end());
+    median_edge = edge_lengths[edge_lengths.size() / 2];
+  }
+  std::vector<Position_sample> inner_samples;
 
   std::vector<double> vertex_area(nv, 0);
   for(std::size_t f = 0; f < face_vertices.size(); ++f)
@@ -163,6 +192,29 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
     t.dv = turn * J.col(1);
     t.weight = area;
     s.tangents.push_back(t);
+
+    // The centroids of the k^2 triangles of the face split k times along its edges, those in the
+    // frame's rectangle (a piece across a glued side is left out), sharing the face's area.
+    const int k = large_face_subdivisions(longest_edge[f], median_edge);
+    const double w = double(complex.width(fr.patch)) * complex.unit(), h = double(complex.height(fr.patch)) * complex.unit();
+    for(int i = 0; k > 1 && i < k; ++i)
+      for(int j = 0; i + j < k; ++j)
+        for(int up = 0; up < 2 && i + j + up < k; ++up)
+        {
+          // Barycentric coordinates (in steps of 1/k) of an upward (up = 0) or downward piece.
+          const double bb = (up == 0 ? i + 1. / 3 : i + 2. / 3) / k, bc = (up == 0 ? j + 1. / 3 : j + 2. / 3) / k;
+          const double ba = 1 - bb - bc;
+          Position_sample p;
+          p.patch = fr.patch;
+          p.u = ba * fr.corners[0][0] + bb * fr.corners[1][0] + bc * fr.corners[2][0];
+          p.v = ba * fr.corners[0][1] + bb * fr.corners[1][1] + bc * fr.corners[2][1];
+          if(!(p.u >= 0 && p.u <= w && p.v >= 0 && p.v <= h))
+            continue;
+          p.point = ba * a + bb * b + bc * c;
+          p.weight = area / double(k * k);
+          p.vertex = false;
+          inner_samples.push_back(p);
+        }
   }
 
   s.positions.reserve(nv);
@@ -181,6 +233,8 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
     p.on_border = border[v] != 0;
     s.positions.push_back(p);
   }
+
+  s.positions.insert(s.positions.end(), inner_samples.begin(), inner_samples.end());
 
   // The midpoint of every boundary edge whose ends lie in one rectangle, at the midpoint of their
   // chart points: the measurement asks the surface to be near the boundary polygon, not only near
