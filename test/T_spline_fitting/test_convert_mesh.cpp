@@ -199,8 +199,19 @@ TEST(ConvertMesh, MissedNormalToleranceNamesTheWorstCellAndItsSamples)
   EXPECT_NE(why.find("nearest to 7 mesh samples"), std::string::npos) << why;
   EXPECT_EQ(why.find("do not hold"), std::string::npos) << why;
 
-  // A coarse mesh is named first, with its own conclusion.
+  // A missed position tolerance: where the largest distance is (here surface to mesh), on which cell.
   report.error.relative_Hausdorff_distance = 0.005;
+  report.error.relative_max_distance_surface_to_mesh = 0.005;
+  report.error.relative_max_distance_mesh_to_surface = 0.001;
+  report.error.worst_surface_sample.point = {{1.5, -2, 0.25}};
+  report.error.worst_surface_sample.patch = 3;
+  why = TSF::internal::tolerance_miss_explanation(report, plane);
+  EXPECT_NE(why.find("the largest distance (0.5% of the diagonal, surface to mesh) is at (1.5, -2, 0.25), on a cell "
+                     "nearest to 7 mesh samples"),
+            std::string::npos)
+      << why;
+
+  // A coarse mesh is named, with its own conclusion.
   report.faceting = TSF::Mesh_faceting();
   report.faceting->sagitta_max = 0.01;
   why = TSF::internal::tolerance_miss_explanation(report, plane);

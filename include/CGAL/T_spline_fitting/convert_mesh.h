@@ -180,15 +180,28 @@ inline std::string spike_explanation(const Mesh_faceting& faceting, const Fittin
   return out.str();
 }
 
-/// When a tolerance was missed: whether the mesh's own facets (Fitting_report::faceting) explain
-/// it, and where the worst normal cell is, how large, how many mesh samples are nearest to it and
-/// whether an extraordinary point is next to it. Empty when both tolerances were met.
+/// When a tolerance was missed: where the largest distance is, whether the mesh's own facets
+/// (Fitting_report::faceting) explain it, and where the worst normal cell is, how large, how many
+/// mesh samples are nearest to it and whether an extraordinary point is next to it. Empty when
+/// both tolerances were met.
 template <typename GeomTraits>
 std::string tolerance_miss_explanation(const Fitting_report& report, const T_spline_surface<GeomTraits>& surface)
 {
   const Fitting_error& e = report.error;
   std::ostringstream out;
   out.precision(3);
+  if(e.relative_Hausdorff_distance > report.position_tolerance)
+  {
+    // Where the largest distance is, and how many mesh samples hold the cell there.
+    const bool surface_side = e.relative_max_distance_surface_to_mesh >= e.relative_max_distance_mesh_to_surface;
+    const Fitting_error::Point& p = surface_side ? e.worst_surface_sample.point : e.worst_mesh_sample.point;
+    const std::size_t cell = surface_side ? e.worst_surface_sample.patch : e.worst_mesh_sample.patch;
+    out << "; the largest distance (" << 100 * e.relative_Hausdorff_distance << "% of the diagonal, "
+        << (surface_side ? "surface to mesh" : "mesh to surface") << ") is at (" << p[0] << ", " << p[1] << ", " << p[2]
+        << ")";
+    if(cell < e.patches.size())
+      out << ", on a cell nearest to " << e.patches[cell].mesh_samples << " mesh samples";
+  }
   // Only when the surface is not already closer than that floor: the estimate takes the vertex
   // normals for the smooth surface's, which overstates the bow of edges along a sharp edge.
   if(e.relative_Hausdorff_distance > report.position_tolerance && report.faceting &&
