@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -183,6 +184,10 @@ TEST(TsplineFitCli, ConversionWritesEveryOutputAndAnHonestReport)
   EXPECT_LE(res.at("max_cell_normal_error").as_number(), 0.1);
   EXPECT_EQ(res.at("cells_over_normal_tolerance").as_number(), 0);
   EXPECT_EQ(res.at("crumpled_cells_over_normal_tolerance").as_number(), 0);
+  // Where the largest distance is: on the torus (R = 2 around z, r = 1), to its facets' sagitta.
+  const Json& at = res.at("largest_distance_point");
+  ASSERT_EQ(at.size(), 3u);
+  EXPECT_NEAR(std::hypot(std::hypot(at[0].as_number(), at[1].as_number()) - 2, at[2].as_number()), 1, 0.02);
   for(const char* key : {"read", "layout", "fitting", "export", "total"})
     EXPECT_TRUE(j.at("timings_s").contains(key)) << key;
   EXPECT_NE(tsf_test::read_file(base + ".tspline").find("\ntspline 1\n"), std::string::npos);

@@ -87,6 +87,16 @@ struct Fitting_error
   /// The larger of the two maxima.
   double Hausdorff_distance = 0., relative_Hausdorff_distance = 0.;
 
+  /// Whether the larger maximum is surface to mesh, and the sample point where it is.
+  bool largest_distance_is_surface_to_mesh() const
+  {
+    return relative_max_distance_surface_to_mesh >= relative_max_distance_mesh_to_surface;
+  }
+  const Point& largest_distance_point() const
+  {
+    return largest_distance_is_surface_to_mesh() ? worst_surface_sample.point : worst_mesh_sample.point;
+  }
+
   /// Distance from every mesh vertex to the surface (model units), by vertex index.
   std::vector<double> vertex_distances;
 

@@ -13,6 +13,7 @@
 #include <CGAL/T_spline_fitting/mesh_faceting.h>
 #include <CGAL/T_spline_fitting/internal/Json.h>
 
+#include <array>
 #include <optional>
 #include <string>
 #include <utility>
@@ -38,6 +39,8 @@ struct Result_summary
   std::size_t bezier_patches = 0;
   double max_distance_mesh_to_surface = 0; ///< relative to the bounding-box diagonal
   double max_distance_surface_to_mesh = 0;
+  /// Where the larger of the two is: the surface sample, or the mesh sample, farthest from the other.
+  std::array<double, 3> largest_distance_point{{0., 0., 0.}};
   double max_cell_normal_error = 0;        ///< max over cells of the mean |n_mesh - n_S|
   double max_normal_error = 0;
   std::size_t cells_over_normal_tolerance = 0;
@@ -144,6 +147,7 @@ inline internal::Json to_json(const Fitting_report& r)
     rj["bezier_patches"] = s.bezier_patches;
     rj["max_distance_mesh_to_surface"] = s.max_distance_mesh_to_surface;
     rj["max_distance_surface_to_mesh"] = s.max_distance_surface_to_mesh;
+    rj["largest_distance_point"] = Json::array_of(s.largest_distance_point);
     rj["max_cell_normal_error"] = s.max_cell_normal_error;
     rj["max_normal_error"] = s.max_normal_error;
     rj["cells_over_normal_tolerance"] = s.cells_over_normal_tolerance;

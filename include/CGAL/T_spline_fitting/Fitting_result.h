@@ -60,6 +60,7 @@ struct Fitting_result
     s.bezier_patches = bezier_elements;
     s.max_distance_mesh_to_surface = error.relative_max_distance_mesh_to_surface;
     s.max_distance_surface_to_mesh = error.relative_max_distance_surface_to_mesh;
+    s.largest_distance_point = error.largest_distance_point();
     s.max_cell_normal_error = error.max_cell_normal_error;
     s.max_normal_error = error.max_normal_error;
     s.converged = converged;

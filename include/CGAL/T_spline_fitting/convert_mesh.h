@@ -193,8 +193,8 @@ std::string tolerance_miss_explanation(const Fitting_report& report, const T_spl
   if(e.relative_Hausdorff_distance > report.position_tolerance)
   {
     // Where the largest distance is, and how many mesh samples hold the cell there.
-    const bool surface_side = e.relative_max_distance_surface_to_mesh >= e.relative_max_distance_mesh_to_surface;
-    const Fitting_error::Point& p = surface_side ? e.worst_surface_sample.point : e.worst_mesh_sample.point;
+    const bool surface_side = e.largest_distance_is_surface_to_mesh();
+    const Fitting_error::Point& p = e.largest_distance_point();
     const std::size_t cell = surface_side ? e.worst_surface_sample.patch : e.worst_mesh_sample.patch;
     out << "; the largest distance (" << 100 * e.relative_Hausdorff_distance << "% of the diagonal, "
         << (surface_side ? "surface to mesh" : "mesh to surface") << ") is at (" << p[0] << ", " << p[1] << ", " << p[2]
