@@ -178,6 +178,38 @@ TEST(FitTSpline, TorusOfRevolutionConvergesAndAgreesWithTheAnalyticDistance)
   EXPECT_LE(vertex_max / diagonal, 0.001);
 }
 
+// A coarse mesh of a torus (24 x 12 vertices, on the torus) at a tolerance below its chordal
+// deviation: a surface through the vertices is too far from the faces' interiors, which the
+// measurement samples (edge midpoints, face centroids) and the fit does not. The distance
+// corrections (samples added where the measurement finds the surface too far) bring it within the
+// tolerance of both.
+TEST(FitTSpline, DistanceCorrectionsPullTheSurfaceToTheFacesOfACoarseMesh)
+{
+  const double R = 2, r = 0.8, pi = std::acos(-1.0);
+  const Parameterized_mesh torus = tsf_test::torus_of_revolution(R, r, 24, 12);
+  const double chord = r * (1 - std::cos(pi / 12)) + (R + r) * (1 - std::cos(pi / 24));
+  const double diagonal = std::sqrt(2 * 4 * (R + r) * (R + r) + 4 * r * r);
+  const double tolerance = 0.75 * chord / diagonal;
+  const auto np = TSF::parameters::position_tolerance(tolerance).normal_tolerance(0.3);
+  Surface without, with;
+  const TSF::Fitting_result a = TSF::fit_T_spline_on_layout(torus.mesh, torus.complex, torus.chart, without,
+                                                            np.distance_correction_weight(0.));
+  const TSF::Fitting_result b = TSF::fit_T_spline_on_layout(torus.mesh, torus.complex, torus.chart, with, np);
+  std::cout << "chordal deviation " << chord / diagonal << ", tolerance " << tolerance << "\n";
+  print("coarse torus without corrections", a);
+  print("coarse torus with corrections", b);
+  EXPECT_FALSE(a.converged);
+  EXPECT_GT(a.error.relative_Hausdorff_distance, tolerance);
+  ASSERT_TRUE(b.converged) << b.message;
+  EXPECT_LE(b.error.relative_Hausdorff_distance, tolerance);
+  std::size_t corrections = 0;
+  for(const TSF::Fitting_round& round : b.rounds)
+    corrections += round.distance_corrections;
+  EXPECT_GT(corrections, 0u);
+  for(const TSF::Fitting_round& round : a.rounds)
+    EXPECT_EQ(round.distance_corrections, 0u);
+}
+
 // A cap far too small for the tolerance: not converged, the best measured surface kept, a message.
 TEST(FitTSpline, ControlPointCapGivesTheBestSurfaceAndAMessage)
 {

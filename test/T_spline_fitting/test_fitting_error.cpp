@@ -227,6 +227,30 @@ TEST(Fitting_error, mesh_sampled_on_the_torus_fixture)
   EXPECT_NEAR(std::sqrt(CGAL::squared_distance(Point_3(w[0], w[1], w[2]), Point_3(q[0], q[1], q[2]))),
               e.max_distance_surface_to_mesh, 1e-12);
 
+  // Every patch names its farthest mesh sample (on its foot point there) and its farthest grid
+  // point (with the closest mesh point), at the patch's distances; the worst ones are among them.
+  auto length = [](const Point& a, const Point& b) {
+    return std::sqrt(CGAL::squared_distance(Point_3(a[0], a[1], a[2]), Point_3(b[0], b[1], b[2])));
+  };
+  bool worst_mesh_sample_found = false;
+  for(std::size_t p = 0; p < e.patches.size(); ++p)
+  {
+    const TSF::Fitting_error::Patch_error& pe = e.patches[p];
+    const TSF::Fitting_error::Surface_sample& s = pe.farthest_surface_sample;
+    EXPECT_EQ(s.patch, p);
+    EXPECT_NEAR(length(s.point, s.closest_point), pe.max_distance_surface_to_mesh, 1e-12);
+    const Point g = tsf_test::evaluate(torus.faces[p].control_points, s.u, s.v);
+    EXPECT_NEAR(length(g, s.point), 0., 1e-12);
+    if(pe.mesh_samples == 0)
+      continue;
+    const TSF::Fitting_error::Mesh_sample& m = pe.farthest_mesh_sample;
+    EXPECT_EQ(m.patch, p);
+    EXPECT_NEAR(length(m.point, m.foot_point), pe.max_distance_mesh_to_surface, 1e-9 * e.bbox_diagonal);
+    worst_mesh_sample_found |= m.kind == e.worst_mesh_sample.kind && m.index == e.worst_mesh_sample.index;
+  }
+  EXPECT_TRUE(worst_mesh_sample_found);
+  EXPECT_EQ(e.patches[e.worst_surface_sample.patch].max_distance_surface_to_mesh, e.max_distance_surface_to_mesh);
+
   // The fixture is G1 across its sides, the flat triangles are not: normal errors are small but real.
   EXPECT_LE(e.max_normal_jump, 1e-12);
   EXPECT_GT(e.max_normal_error, 0.);

@@ -71,6 +71,11 @@ struct Fitting_error
     /// mesh's own faces turn from its normal field there. Above the normal tolerance, the mesh is
     /// crumpled or sharply bent at the scale of its faces: its positions and its normals disagree.
     double mean_facet_deviation = 0.;
+    /// The farthest mesh sample with its foot point on the patch, and the farthest point of the
+    /// patch's grid with its closest mesh point (meaningful when the distances above are positive):
+    /// where the surface should pass closer, at which parameter and through which mesh point.
+    Mesh_sample farthest_mesh_sample;
+    Surface_sample farthest_surface_sample;
   };
 
   double bbox_diagonal = 0.; ///< of the mesh; the unit of the relative distances

@@ -29,6 +29,7 @@ struct Fitting_round
   double normal_error = 0;         ///< largest per-element mean |n_mesh - n_S|
   std::size_t reweightings = 0;    ///< IRLS solves of the global step
   std::size_t refined_cells = 0;   ///< cells marked for refinement after this round
+  std::size_t distance_corrections = 0; ///< position samples added from the honest measurement (internal/distance_corrections.h)
   double fit_seconds = 0, error_seconds = 0, refine_seconds = 0;
 };
 

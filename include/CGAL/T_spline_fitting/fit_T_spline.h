@@ -20,6 +20,7 @@
 #include <CGAL/T_spline_fitting/internal/Fitting_samples.h>
 #include <CGAL/T_spline_fitting/internal/estimate_element_errors.h>
 #include <CGAL/T_spline_fitting/internal/directional_refinement.h>
+#include <CGAL/T_spline_fitting/internal/distance_corrections.h>
 #include <CGAL/T_spline_fitting/internal/ease_chart_at_zeros.h>
 #include <CGAL/T_spline_fitting/internal/fit_control_points.h>
 #include <CGAL/T_spline_fitting/internal/initial_T_mesh.h>
@@ -134,6 +135,14 @@ namespace T_spline_fitting {
 ///     \cgalParamType{`int`}
 ///     \cgalParamDefault{3}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{distance_correction_weight}
+///     \cgalParamDescription{expert: after every honest measurement that misses the position tolerance, the
+///                           farthest mesh sample and the farthest surface point of every patch beyond it become
+///                           position samples of the next fits (internal/distance_corrections.h), each
+///                           weighted this many mean vertex areas; 0 switches them off}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{1}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{refinement_fraction}
 ///     \cgalParamDescription{expert: the share of the elements above the target refined per round (worst first)}
 ///     \cgalParamType{`double` in (0, 1]}
@@ -185,7 +194,7 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
       choose_parameter(get_parameter(np, internal_np::max_control_points), std::size_t(200000));
   const double fraction = choose_parameter(get_parameter(np, internal_np::refinement_fraction), 0.5);
   const double margin = choose_parameter(get_parameter(np, internal_np::tolerance_margin), 0.9);
-  const bool estimate = choose_parameter(get_parameter(np, internal_np::estimate_between_measurements), true);
+  bool estimating = choose_parameter(get_parameter(np, internal_np::estimate_between_measurements), true);
   const int max_stagnant_rounds = 8;
   const bool predict = choose_parameter(get_parameter(np, internal_np::predict_initial_mesh), true);
   const bool directional = choose_parameter(get_parameter(np, internal_np::directional_refinement), true);
@@ -225,9 +234,17 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
       ease ? internal::ease_chart_at_zeros(layout, adjusted_chart, &result.eased_zeros) : std::vector<Chart_point>();
   const std::vector<Chart_point>& layout_chart = ease ? eased_chart : adjusted_chart;
   const double centroid_weight = choose_parameter(get_parameter(np, internal_np::centroid_weight), 0.0);
-  const internal::Fitting_samples samples =
+  internal::Fitting_samples samples =
       internal::make_fitting_samples(mesh, vpm, vim, layout, layout_chart, centroid_weight);
   result.faces_without_derivative_target = samples.faces - samples.tangents.size();
+  // A distance correction weighs as much as a vertex of mean area, times the named parameter.
+  std::size_t vertex_samples = 0;
+  for(const internal::Position_sample& p : samples.positions)
+    vertex_samples += p.vertex ? 1 : 0;
+  const double correction_weight = choose_parameter(get_parameter(np, internal_np::distance_correction_weight), 1.0) *
+                                   samples.area / double(std::max<std::size_t>(1, vertex_samples));
+  const internal::Mesh_border_flags border =
+      internal::mesh_border_flags(mesh, vim, CGAL::get_initialized_face_index_map(mesh, np));
   if(samples.positions.empty() || !(samples.bbox_diagonal > 0))
     return fail("the mesh has no vertex with a chart point, or all its vertices coincide");
   if(samples.flipped_area > 0.5 * samples.area)
@@ -328,7 +345,7 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
     t = std::chrono::steady_clock::now();
     const std::vector<internal::Element_error> estimated = internal::estimate_element_errors(surface, problem);
     round.error_seconds = seconds_since(t);
-    if(estimate)
+    if(estimating)
     {
       for(const internal::Element_error& e : estimated)
       {
@@ -337,7 +354,8 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
       }
       marked = internal::elements_to_refine(surface.mesh(), estimated, resolution, marking);
     }
-    if(!estimate || marked.empty())
+    std::size_t corrections = 0;
+    if(!estimating || marked.empty())
     {
       const Fitting_error e = measure(round);
       if(e.relative_Hausdorff_distance <= position_tolerance && e.max_cell_normal_error <= normal_tolerance)
@@ -347,6 +365,10 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
         break;
       }
       marked = internal::elements_to_refine(surface.mesh(), internal::element_errors(e, estimated), resolution, marking);
+      if(correction_weight > 0)
+        corrections =
+            internal::add_distance_corrections(surface, e, marking.distance_target, correction_weight, border, samples);
+      round.distance_corrections = corrections;
     }
     const double position_score = round.position_error / position_tolerance;
     const double normal_score = round.normal_error / normal_tolerance;
@@ -372,17 +394,30 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
       result.message = "cancelled by the visitor";
       break;
     }
-    if(marked.empty())
+    if(marked.empty() && corrections == 0)
     {
       result.rounds.push_back(round);
       result.message = "the elements above the tolerances are already at the resolution of the mesh";
       break;
+    }
+    if(stagnant_rounds >= max_stagnant_rounds && estimating && correction_weight > 0)
+    {
+      // The estimate sees only the fit's own samples; before giving up, every round is measured
+      // honestly, so that the distance corrections can act where the estimate is blind.
+      estimating = false;
+      stagnant_rounds = 0;
     }
     if(stagnant_rounds >= max_stagnant_rounds)
     {
       result.rounds.push_back(round);
       result.message = "neither missed error has decreased in " + std::to_string(max_stagnant_rounds) + " rounds";
       break;
+    }
+    if(marked.empty())
+    {
+      // Nothing to refine, but new distance corrections: fit again on the same T-mesh.
+      result.rounds.push_back(round);
+      continue;
     }
 
     // Refine; a refinement beyond the cap is undone.

@@ -222,7 +222,17 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
       continue;
     Fitting_error::Patch_error& pe = result.patches[foot.where.patch];
     ++pe.mesh_samples;
-    pe.max_distance_mesh_to_surface = (std::max)(pe.max_distance_mesh_to_surface, foot.distance);
+    if(pe.mesh_samples == 1 || foot.distance > pe.max_distance_mesh_to_surface)
+    {
+      pe.max_distance_mesh_to_surface = foot.distance;
+      Fitting_error::Mesh_sample& w = pe.farthest_mesh_sample;
+      w.kind = samples.kind(s);
+      w.index = samples.element(s);
+      w.point = to_point(samples.points[s]);
+      w.patch = foot.where.patch;
+      w.u = foot.where.u;
+      w.v = foot.where.v;
+    }
     add_normal_sample(foot.normal_error, foot.where);
   }
   if(worst_foot < feet.size())
@@ -244,11 +254,16 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
   }
 
   std::size_t worst_closest = closest.size();
+  std::vector<std::size_t> farthest_of_patch(surface.faces.size(), closest.size());
   for(std::size_t s = 0; s < closest.size(); ++s)
   {
     const internal::Patch_parameter where = grid.parameter(s);
     Fitting_error::Patch_error& pe = result.patches[where.patch];
-    pe.max_distance_surface_to_mesh = (std::max)(pe.max_distance_surface_to_mesh, closest[s].distance);
+    if(farthest_of_patch[where.patch] == closest.size() || closest[s].distance > pe.max_distance_surface_to_mesh)
+    {
+      pe.max_distance_surface_to_mesh = closest[s].distance;
+      farthest_of_patch[where.patch] = s;
+    }
     add_normal_sample(closest[s].normal_error, where);
     if(closest[s].facet_deviation >= 0.)
     {
@@ -258,24 +273,37 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
     if(worst_closest == closest.size() || closest[s].distance > closest[worst_closest].distance)
       worst_closest = s;
   }
-  if(worst_closest < closest.size())
-  {
-    const internal::Patch_parameter where = grid.parameter(worst_closest);
-    Fitting_error::Surface_sample& w = result.worst_surface_sample;
+  // The grid point and its closest mesh point (found again: the grid's queries kept only the face).
+  auto surface_sample = [&](std::size_t s, Fitting_error::Surface_sample& w) {
+    const internal::Patch_parameter where = grid.parameter(s);
     w.patch = where.patch;
     w.u = where.u;
     w.v = where.v;
-    const Eigen::Vector3d& q = grid.point(worst_closest);
+    const Eigen::Vector3d& q = grid.point(s);
     w.point = to_point(q);
-    result.max_distance_surface_to_mesh = closest[worst_closest].distance;
     if(has_mesh)
     {
       const auto hit = tree.closest_point_and_primitive(Point_3(q[0], q[1], q[2]));
-      w.face = closest[worst_closest].face;
+      w.face = closest[s].face;
       w.closest_point = Point{{CGAL::to_double(hit.first.x()), CGAL::to_double(hit.first.y()),
                                CGAL::to_double(hit.first.z())}};
     }
+  };
+  if(worst_closest < closest.size())
+  {
+    surface_sample(worst_closest, result.worst_surface_sample);
+    result.max_distance_surface_to_mesh = closest[worst_closest].distance;
   }
+  internal::for_each_index<ConcurrencyTag>(farthest_of_patch.size(), [&](std::size_t p) {
+    Fitting_error::Patch_error& pe = result.patches[p];
+    if(farthest_of_patch[p] < closest.size())
+      surface_sample(farthest_of_patch[p], pe.farthest_surface_sample);
+    if(pe.mesh_samples > 0)
+    {
+      Fitting_error::Mesh_sample& w = pe.farthest_mesh_sample;
+      w.foot_point = to_point(evaluate(w.patch, w.u, w.v).point);
+    }
+  });
 
   for(std::size_t p = 0; p < result.patches.size(); ++p)
   {
