@@ -207,9 +207,22 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
     }
   };
 
+  // Mesh sample s with its foot point (when there is a surface).
+  auto mesh_sample = [&](std::size_t s, Fitting_error::Mesh_sample& w) {
+    w.kind = samples.kind(s);
+    w.index = samples.element(s);
+    w.point = to_point(samples.points[s]);
+    if(!has_surface)
+      return;
+    w.patch = feet[s].where.patch;
+    w.u = feet[s].where.u;
+    w.v = feet[s].where.v;
+    w.foot_point = to_point(evaluate(w.patch, w.u, w.v).point);
+  };
   result.vertex_distances.assign(samples.vertices, has_surface ? 0. : infinity);
   double sum_of_squares = 0.;
   std::size_t worst_foot = feet.size();
+  std::vector<std::size_t> farthest_foot_of_patch(surface.faces.size(), feet.size());
   for(std::size_t s = 0; s < feet.size(); ++s)
   {
     const Foot& foot = feet[s];
@@ -225,44 +238,27 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
     if(pe.mesh_samples == 1 || foot.distance > pe.max_distance_mesh_to_surface)
     {
       pe.max_distance_mesh_to_surface = foot.distance;
-      Fitting_error::Mesh_sample& w = pe.farthest_mesh_sample;
-      w.kind = samples.kind(s);
-      w.index = samples.element(s);
-      w.point = to_point(samples.points[s]);
-      w.patch = foot.where.patch;
-      w.u = foot.where.u;
-      w.v = foot.where.v;
+      farthest_foot_of_patch[foot.where.patch] = s;
     }
     add_normal_sample(foot.normal_error, foot.where);
   }
   if(worst_foot < feet.size())
   {
-    const Foot& foot = feet[worst_foot];
-    Fitting_error::Mesh_sample& w = result.worst_mesh_sample;
-    w.kind = samples.kind(worst_foot);
-    w.index = samples.element(worst_foot);
-    w.point = to_point(samples.points[worst_foot]);
-    result.max_distance_mesh_to_surface = foot.distance;
+    mesh_sample(worst_foot, result.worst_mesh_sample);
+    result.max_distance_mesh_to_surface = feet[worst_foot].distance;
     result.rms_distance_mesh_to_surface = std::sqrt(sum_of_squares / double(feet.size()));
-    if(has_surface)
-    {
-      w.patch = foot.where.patch;
-      w.u = foot.where.u;
-      w.v = foot.where.v;
-      w.foot_point = to_point(evaluate(w.patch, w.u, w.v).point);
-    }
   }
 
   std::size_t worst_closest = closest.size();
-  std::vector<std::size_t> farthest_of_patch(surface.faces.size(), closest.size());
+  std::vector<std::size_t> farthest_grid_point_of_patch(surface.faces.size(), closest.size());
   for(std::size_t s = 0; s < closest.size(); ++s)
   {
     const internal::Patch_parameter where = grid.parameter(s);
     Fitting_error::Patch_error& pe = result.patches[where.patch];
-    if(farthest_of_patch[where.patch] == closest.size() || closest[s].distance > pe.max_distance_surface_to_mesh)
+    if(farthest_grid_point_of_patch[where.patch] == closest.size() || closest[s].distance > pe.max_distance_surface_to_mesh)
     {
       pe.max_distance_surface_to_mesh = closest[s].distance;
-      farthest_of_patch[where.patch] = s;
+      farthest_grid_point_of_patch[where.patch] = s;
     }
     add_normal_sample(closest[s].normal_error, where);
     if(closest[s].facet_deviation >= 0.)
@@ -294,15 +290,11 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
     surface_sample(worst_closest, result.worst_surface_sample);
     result.max_distance_surface_to_mesh = closest[worst_closest].distance;
   }
-  internal::for_each_index<ConcurrencyTag>(farthest_of_patch.size(), [&](std::size_t p) {
-    Fitting_error::Patch_error& pe = result.patches[p];
-    if(farthest_of_patch[p] < closest.size())
-      surface_sample(farthest_of_patch[p], pe.farthest_surface_sample);
-    if(pe.mesh_samples > 0)
-    {
-      Fitting_error::Mesh_sample& w = pe.farthest_mesh_sample;
-      w.foot_point = to_point(evaluate(w.patch, w.u, w.v).point);
-    }
+  internal::for_each_index<ConcurrencyTag>(result.patches.size(), [&](std::size_t p) {
+    if(farthest_grid_point_of_patch[p] < closest.size())
+      surface_sample(farthest_grid_point_of_patch[p], result.patches[p].farthest_surface_sample);
+    if(farthest_foot_of_patch[p] < feet.size())
+      mesh_sample(farthest_foot_of_patch[p], result.patches[p].farthest_mesh_sample);
   });
 
   for(std::size_t p = 0; p < result.patches.size(); ++p)
