@@ -238,11 +238,8 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
       internal::make_fitting_samples(mesh, vpm, vim, layout, layout_chart, centroid_weight);
   result.faces_without_derivative_target = samples.faces - samples.tangents.size();
   // A distance correction weighs as much as a vertex of mean area, times the named parameter.
-  std::size_t vertex_samples = 0;
-  for(const internal::Position_sample& p : samples.positions)
-    vertex_samples += p.vertex ? 1 : 0;
-  const double correction_weight = choose_parameter(get_parameter(np, internal_np::distance_correction_weight), 1.0) *
-                                   samples.area / double(std::max<std::size_t>(1, vertex_samples));
+  const double correction_weight =
+      choose_parameter(get_parameter(np, internal_np::distance_correction_weight), 1.0) * samples.mean_vertex_area();
   const internal::Mesh_border_flags border =
       internal::mesh_border_flags(mesh, vim, CGAL::get_initialized_face_index_map(mesh, np));
   if(samples.positions.empty() || !(samples.bbox_diagonal > 0))

@@ -48,10 +48,7 @@ public:
     {
       for(const Tangent_sample& t : samples.tangents)
         global_.scale2 += t.scale2() / double(samples.tangents.size());
-      std::size_t vertices = 0;
-      for(const Position_sample& p : samples.positions)
-        vertices += p.vertex ? 1 : 0;
-      global_.spacing2 = samples.area / double(std::max<std::size_t>(1, vertices));
+      global_.spacing2 = samples.mean_vertex_area();
       if(!(global_.scale2 > 0))
         global_.scale2 = 1;
     }

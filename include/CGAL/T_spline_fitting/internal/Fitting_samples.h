@@ -71,6 +71,15 @@ struct Fitting_samples
   std::size_t flipped_faces = 0;    ///< chart triangle of negative orientation
   std::size_t degenerate_faces = 0; ///< zero area in 3D or in the chart
   double flipped_area = 0;          ///< 3D area of the flipped faces
+
+  /// The mesh's area per vertex sample: the squared sample spacing, and the weight of a vertex of mean area.
+  double mean_vertex_area() const
+  {
+    std::size_t vertices = 0;
+    for(const Position_sample& p : positions)
+      vertices += p.vertex ? 1 : 0;
+    return area / double(std::max<std::size_t>(1, vertices));
+  }
 };
 
 /// How many times to split the edges of a face whose longest edge is `longest` so that its pieces
