@@ -230,9 +230,13 @@ TEST(FitTSpline, ControlPointCapGivesTheBestSurfaceAndAMessage)
   EXPECT_NEAR(again.relative_Hausdorff_distance, f.error.relative_Hausdorff_distance,
               1e-9 + 1e-6 * f.error.relative_Hausdorff_distance);
   for(const TSF::Fitting_round& round : f.rounds)
+  {
     if(round.measured)
+    {
       EXPECT_GE(std::max(round.position_error / 0.00002, round.normal_error / 0.1) * (1 + 1e-12),
                 std::max(f.error.relative_Hausdorff_distance / 0.00002, f.error.max_cell_normal_error / 0.1));
+    }
+  }
 }
 
 // Local refinement pays on a localised feature: the adaptive fit against the smallest uniform
@@ -295,7 +299,9 @@ TEST(FitTSpline, KittenThroughTheConformalNetRunsEndToEnd)
   EXPECT_LE(std::abs(f.chart_shear), 0.1);
   EXPECT_LT(f.error.relative_Hausdorff_distance, 0.01);
   if(!f.converged)
+  {
     EXPECT_FALSE(f.message.empty());
+  }
   const TSF::Fitting_error again = TSF::measure_fitting_error(k.mesh, TSF::make_bezier_patch_complex(s));
   EXPECT_NEAR(again.relative_Hausdorff_distance, f.error.relative_Hausdorff_distance,
               1e-9 + 1e-6 * f.error.relative_Hausdorff_distance);

@@ -349,6 +349,57 @@ TEST(TMesh, RebuildingFromTheCellsGivesTheSameBlendingFunctions)
   }
 }
 
+TEST(TMesh, SplittingCellsTogetherEqualsSplittingThemOneAtATime)
+{
+  // split_cells_at_midpoints updates the derived data once; split_cell after every split.
+  for(const Named_surface& n : test_surfaces(5))
+  {
+    const Mesh& m = n.surface.mesh();
+    std::vector<std::pair<std::size_t, int>> asked;
+    int axes = 0;
+    for(std::size_t k = 0; k < m.cells().size(); k += 3)
+      asked.emplace_back(m.cells()[k], axes++ % 3 + 1);
+    Mesh together = m;
+    const std::size_t split = together.split_cells_at_midpoints(asked);
+    Mesh one_at_a_time = m;
+    std::size_t count = 0;
+    for(const auto& [cell, a] : asked)
+    {
+      const Mesh::Box b = m.cell(cell).box;
+      const Length mx = b.x0 + (b.x1 - b.x0) / 2, my = b.y0 + (b.y1 - b.y0) / 2;
+      const bool sx = (a & 1) && b.x1 - b.x0 >= 2, sy = (a & 2) && b.y1 - b.y0 >= 2;
+      if(sx)
+      {
+        ASSERT_TRUE(one_at_a_time.split_cell(cell, 0, mx).ok) << n.name;
+        for(const Length x : {b.x0 + (mx - b.x0) / 2, mx + (b.x1 - mx) / 2})
+        {
+          if(sy)
+          {
+            const std::size_t half = one_at_a_time.locate_cell(m.cell(cell).rectangle, std::array<Length, 2>{{x, my}},
+                                                               TSF::Direction{{1, 1}});
+            ASSERT_TRUE(one_at_a_time.split_cell(half, 1, my).ok) << n.name;
+          }
+        }
+      }
+      else if(sy)
+      {
+        ASSERT_TRUE(one_at_a_time.split_cell(cell, 1, my).ok) << n.name;
+      }
+      count += sx || sy ? 1 : 0;
+    }
+    EXPECT_EQ(split, count) << n.name;
+    EXPECT_GT(split, 0u) << n.name;
+    ASSERT_EQ(together.pieces().size(), one_at_a_time.pieces().size()) << n.name;
+    for(std::size_t i = 0; i < together.pieces().size(); ++i)
+    {
+      EXPECT_EQ(together.pieces()[i].knots, one_at_a_time.pieces()[i].knots) << n.name;
+      EXPECT_EQ(together.pieces()[i].control_point, one_at_a_time.pieces()[i].control_point) << n.name;
+    }
+    EXPECT_EQ(together.number_of_elements(), one_at_a_time.number_of_elements()) << n.name;
+    EXPECT_EQ(together.number_of_control_points(), one_at_a_time.number_of_control_points()) << n.name;
+  }
+}
+
 TEST(TMesh, APinwheelPartitionIsATMesh)
 {
   // Cells that no straight cut separates: the T-mesh is built from them as they are.

@@ -190,6 +190,13 @@ TEST(TsplineFitCli, ConversionWritesEveryOutputAndAnHonestReport)
   EXPECT_NEAR(std::hypot(std::hypot(at[0].as_number(), at[1].as_number()) - 2, at[2].as_number()), 1, 0.02);
   for(const char* key : {"read", "layout", "fitting", "export", "total"})
     EXPECT_TRUE(j.at("timings_s").contains(key)) << key;
+  // The loop's history ends with the round that converged, measured honestly.
+  const Json& rounds = j.at("rounds");
+  ASSERT_GT(rounds.size(), 0u);
+  const Json& last = rounds[rounds.size() - 1];
+  EXPECT_TRUE(last.at("measured").as_bool());
+  EXPECT_EQ(last.at("control_points").as_number(), res.at("control_points").as_number());
+  EXPECT_LE(last.at("max_distance").as_number(), 0.002);
   EXPECT_NE(tsf_test::read_file(base + ".tspline").find("\ntspline 1\n"), std::string::npos);
 
   // The outputs are the user's now: a second run changes nothing without --force.

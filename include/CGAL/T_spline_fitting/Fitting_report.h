@@ -50,6 +50,21 @@ struct Result_summary
   bool converged = false;
 };
 
+/// One round of the adaptive loop: a global fit on a fixed T-mesh, an error evaluation, and
+/// (unless it is the last round) a refinement.
+struct Fitting_round
+{
+  std::size_t control_points = 0;
+  std::size_t bezier_elements = 0;
+  bool measured = false;           ///< honest measurement (else the cheap estimate on the samples)
+  double position_error = 0;       ///< relative to the bbox diagonal (largest element error)
+  double normal_error = 0;         ///< largest per-element mean |n_mesh - n_S|
+  std::size_t reweightings = 0;    ///< IRLS solves of the global step
+  std::size_t refined_cells = 0;   ///< cells marked for refinement after this round
+  std::size_t distance_corrections = 0; ///< position samples added from the honest measurement (internal/distance_corrections.h)
+  double fit_seconds = 0, error_seconds = 0, refine_seconds = 0;
+};
+
 struct Fitting_report
 {
   enum Status
@@ -69,6 +84,7 @@ struct Fitting_report
   std::optional<Result_summary> result;
   std::vector<std::pair<std::string, double> > timings_s; ///< stage name, seconds, in order
   std::vector<std::string> notes;                           ///< what was decided automatically and why
+  std::vector<Fitting_round> rounds;                        ///< the adaptive loop's history
   Fitting_error error; ///< the honest measurement of the surface (per-sample detail; not in the JSON)
 
   void add_timing(const std::string& stage, double seconds)
@@ -165,6 +181,24 @@ inline internal::Json to_json(const Fitting_report& r)
   t["total"] = total;
   j["timings_s"] = t;
   j["notes"] = Json::array_of(r.notes);
+  // One entry per round, so that a slow or stuck fit shows where its time and errors went.
+  Json rounds = Json::array();
+  for(const Fitting_round& x : r.rounds)
+  {
+    Json one = Json::object();
+    one["control_points"] = x.control_points;
+    one["bezier_patches"] = x.bezier_elements;
+    one["measured"] = x.measured;
+    one["max_distance"] = x.position_error;
+    one["max_cell_normal_error"] = x.normal_error;
+    one["refined_cells"] = x.refined_cells;
+    one["distance_corrections"] = x.distance_corrections;
+    one["fit_s"] = x.fit_seconds;
+    one["error_s"] = x.error_seconds;
+    one["refine_s"] = x.refine_seconds;
+    rounds.push_back(one);
+  }
+  j["rounds"] = rounds;
   return j;
 }
 

@@ -18,21 +18,6 @@
 namespace CGAL {
 namespace T_spline_fitting {
 
-/// One round of the adaptive loop: a global fit on a fixed T-mesh, an error evaluation, and
-/// (unless it is the last round) a refinement.
-struct Fitting_round
-{
-  std::size_t control_points = 0;
-  std::size_t bezier_elements = 0;
-  bool measured = false;           ///< honest measurement (else the cheap estimate on the samples)
-  double position_error = 0;       ///< relative to the bbox diagonal (largest element error)
-  double normal_error = 0;         ///< largest per-element mean |n_mesh - n_S|
-  std::size_t reweightings = 0;    ///< IRLS solves of the global step
-  std::size_t refined_cells = 0;   ///< cells marked for refinement after this round
-  std::size_t distance_corrections = 0; ///< position samples added from the honest measurement (internal/distance_corrections.h)
-  double fit_seconds = 0, error_seconds = 0, refine_seconds = 0;
-};
-
 struct Fitting_result
 {
   bool converged = false;  ///< both tolerances hold on the returned surface (honest measurement)

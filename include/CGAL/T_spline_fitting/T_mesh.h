@@ -212,6 +212,23 @@ public:
     return r;
   }
 
+  /// Splits every given cell (by id) at the integer midpoint of x (axes bit 1), of y (bit 2) or of
+  /// both, where its side is more than one tick, without any closure; one update for all of them
+  /// (an update per split made refinements quadratic in the mesh size). Returns the cells split.
+  std::size_t split_cells_at_midpoints(const std::vector<std::pair<std::size_t, int>>& cells)
+  {
+    std::vector<std::size_t> split;
+    for(const auto& [c, axes] : cells)
+      if(c < cells_.size() && cells_[c].alive && split_at_midpoints(c, axes))
+        split.push_back(c);
+    if(!split.empty())
+    {
+      invalidate_cache_around(split);
+      update();
+    }
+    return split.size();
+  }
+
   /// Splits every given cell into four (at the integer midpoints), then adds the edges that keep
   /// the T-mesh analysis-suitable and its spline space nested over the previous one.
   Refinement_report refine(const std::vector<std::size_t>& cells);
@@ -448,10 +465,14 @@ private:
   }
 
   // Splits into four (or two when one side is a single tick); false if nothing could be split.
-  bool split_in_four(std::size_t c)
+  bool split_in_four(std::size_t c) { return split_at_midpoints(c, 3); }
+
+  // Splits cell c at the integer midpoint of x (axes bit 1: by a vertical line), of y (bit 2) or
+  // of both, where its side is more than one tick; false if nothing could be split.
+  bool split_at_midpoints(std::size_t c, int axes)
   {
     const Box b = cells_[c].box;
-    const bool sx = b.x1 - b.x0 >= 2, sy = b.y1 - b.y0 >= 2;
+    const bool sx = (axes & 1) && b.x1 - b.x0 >= 2, sy = (axes & 2) && b.y1 - b.y0 >= 2;
     const Length mx = b.x0 + (b.x1 - b.x0) / 2, my = b.y0 + (b.y1 - b.y0) / 2;
     if(sx)
     {

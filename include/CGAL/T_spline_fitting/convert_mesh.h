@@ -375,6 +375,7 @@ Fitting_report fit_T_spline(const TriangleMesh& mesh, T_spline_surface<GeomTrait
     refused += (refused.empty() ? "" : "; ") + ("the " + layout->method + " layout carries no fit: " + fit.message);
   }
   report.add_timing("fitting", fit.seconds);
+  report.rounds = fit.rounds;
   report.result = fit.summary(report.normal_tolerance);
   report.error = fit.error;
   if(fit.rounds.empty())

@@ -33,6 +33,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -99,6 +100,10 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
                                      double centroid_weight = 0)
 {
   Fitting_samples s;
+  // The width and height of a rectangle in chart units: chart points are clamped into it.
+  auto flat_size = [&complex](std::size_t r) {
+    return std::make_pair(double(complex.width(r)) * complex.unit(), double(complex.height(r)) * complex.unit());
+  };
   const std::size_t nv = num_vertices(mesh);
   std::vector<Eigen::Vector3d> points(nv);
   std::vector<char> border(nv, 0);
@@ -205,7 +210,7 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
     // The centroids of the k^2 triangles of the face split k times along its edges, those in the
     // frame's rectangle (a piece across a glued side is left out), sharing the face's area.
     const int k = large_face_subdivisions(longest_edge[f], median_edge);
-    const double w = double(complex.width(fr.patch)) * complex.unit(), h = double(complex.height(fr.patch)) * complex.unit();
+    const auto [w, h] = flat_size(fr.patch);
     for(int i = 0; k > 1 && i < k; ++i)
       for(int j = 0; i + j < k; ++j)
         for(int up = 0; up < 2 && i + j + up < k; ++up)
@@ -232,7 +237,7 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
     const Chart_point& c = chart[v];
     if(c.patch >= complex.number_of_rectangles() || !std::isfinite(c.u) || !std::isfinite(c.v))
       continue;
-    const double w = double(complex.width(c.patch)) * complex.unit(), h = double(complex.height(c.patch)) * complex.unit();
+    const auto [w, h] = flat_size(c.patch);
     Position_sample p;
     p.patch = c.patch;
     p.u = std::min(std::max(c.u, 0.0), w);
@@ -258,7 +263,7 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
     const Chart_point& cb = chart[b];
     if(ca.patch != cb.patch || ca.patch >= complex.number_of_rectangles() || !std::isfinite(ca.u + ca.v + cb.u + cb.v))
       continue;
-    const double w = double(complex.width(ca.patch)) * complex.unit(), h2 = double(complex.height(ca.patch)) * complex.unit();
+    const auto [w, h2] = flat_size(ca.patch);
     Position_sample p;
     p.patch = ca.patch;
     p.u = std::min(std::max(0.5 * (ca.u + cb.u), 0.0), w);

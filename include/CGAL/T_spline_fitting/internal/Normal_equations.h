@@ -22,6 +22,7 @@
 #include <Eigen/Sparse>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -103,7 +104,8 @@ public:
   const std::vector<std::size_t>& control_points(std::size_t e) const { return control_points_[e]; }
   const Extraction_matrix& extraction(std::size_t e) const { return extraction_[e]; }
 
-  /// N = sum of C_e M_e C_e^T and b = sum of C_e R_e, with `element(e, M, R)` filling M_e and R_e.
+  /// N = sum of C_e (M_e + K_e) C_e^T and b = sum of C_e R_e, with `element(e, M, R, w)` filling
+  /// M_e and R_e and the weights w of the thin-plate term K_e = F^T diag(w) F (thin_plate_factor()).
   template <typename ElementTerms>
   void assemble(const ElementTerms& element)
   {
@@ -112,9 +114,12 @@ public:
     for_each_index<CGAL::Parallel_if_available_tag>(ne, [&](std::size_t e) {
       Matrix16 m = Matrix16::Zero();
       Matrix16x3 r = Matrix16x3::Zero();
-      element(e, m, r);
+      std::array<double, 3> thin_plate{{0, 0, 0}};
+      element(e, m, r, thin_plate);
       const Extraction_matrix& c = extraction_[e];
-      const Eigen::MatrixXd block = c * m * c.transpose();
+      Eigen::MatrixXd block = c * m * c.transpose();
+      if(thin_plate[0] > 0 || thin_plate[1] > 0 || thin_plate[2] > 0)
+        block += thin_plate_block(c, thin_plate); // symmetric and semidefinite on any element
       rhs_blocks[e] = c * r;
       const Eigen::Index k = block.rows();
       std::size_t s = slot_begin_[e];

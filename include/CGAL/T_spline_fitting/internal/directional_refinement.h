@@ -9,8 +9,9 @@
 // other direction only adds control points. So a marked element asks for a split across u, v or
 // both: both unless one direction's indicator is below a quarter of the other's.
 //
-// T_mesh::refine only makes 4-splits; the one-way splits are made with T_mesh::split_cell and the
-// T-mesh is then closed to analysis-suitability by T_mesh::refine of no cell. That closure does
+// T_mesh::refine only makes 4-splits; the one-way splits are made together by
+// T_mesh::split_cells_at_midpoints (one update for all) and the T-mesh is then closed to
+// analysis-suitability by T_mesh::refine of no cell. That closure does
 // not make the new spline space contain the old one (the 4-split refinement does), so the
 // surface is refitted rather than transferred, which the global step does anyway.
 
@@ -91,31 +92,7 @@ struct Directional_refinement_report
 inline Directional_refinement_report refine_directionally(T_mesh& mesh, const std::map<std::size_t, int>& cells)
 {
   Directional_refinement_report report;
-  for(const auto& [cell, axes] : cells)
-  {
-    const T_mesh::Cell c = mesh.cell(cell);
-    const T_mesh::Box b = c.box;
-    const bool su = (axes & SPLIT_U) && b.x1 - b.x0 >= 2, sv = (axes & SPLIT_V) && b.y1 - b.y0 >= 2;
-    const T_mesh::Length mx = b.x0 + (b.x1 - b.x0) / 2, my = b.y0 + (b.y1 - b.y0) / 2;
-    if(su)
-    {
-      if(!mesh.split_cell(cell, 0, mx))
-        continue;
-      if(sv)
-        for(const T_mesh::Length x : {b.x0 + (mx - b.x0) / 2, mx + (b.x1 - mx) / 2})
-        {
-          const std::size_t half =
-              mesh.locate_cell(c.rectangle, std::array<T_mesh::Length, 2>{{x, my}}, Direction{{1, 1}});
-          mesh.split_cell(half, 1, my);
-        }
-      ++report.splits;
-    }
-    else if(sv)
-    {
-      if(mesh.split_cell(cell, 1, my))
-        ++report.splits;
-    }
-  }
+  report.splits = mesh.split_cells_at_midpoints(std::vector<std::pair<std::size_t, int>>(cells.begin(), cells.end()));
   const T_mesh::Refinement_report r = mesh.refine({});
   if(!r.ok)
     report.status = Check_result::failure(r.message);

@@ -78,8 +78,8 @@ public:
     : p_(p), lambda_(lambda), c4_(smoothing * smoothing * smoothing * smoothing)
   {}
 
-  /// Adds the terms of element e to M and R.
-  void operator()(std::size_t e, Matrix16& m, Matrix16x3& r) const
+  /// Adds the data terms of element e to M and R, and gives the weights of its thin-plate term.
+  void operator()(std::size_t e, Matrix16& m, Matrix16x3& r, std::array<double, 3>& thin_plate) const
   {
     const double hx = p_.element_size[e][0], hy = p_.element_size[e][1], l2 = hx * hy;
     double b[16], bx[16], by[16];
@@ -105,7 +105,7 @@ public:
       r.noalias() += wx * dx * (hx * q.du).transpose() + wy * dy * (hy * q.dv).transpose();
     }
     if(c4_ > 0)
-      m += thin_plate_weight(e) * thin_plate_matrix(hx, hy);
+      thin_plate = thin_plate_weights(e);
   }
 
   /// The objective on element e at its Bezier points q.
@@ -132,16 +132,25 @@ public:
       sum += w * l2 / (hy * hy) * (q.transpose() * dy - hy * x.dv).squaredNorm();
     }
     if(c4_ > 0)
-      sum += thin_plate_weight(e) * (q.transpose() * thin_plate_matrix(hx, hy) * q).trace();
+    {
+      const Eigen::Matrix<double, 25, 3> f = thin_plate_factor() * q;
+      const std::array<double, 3> w = thin_plate_weights(e);
+      sum += w[0] * f.topRows(8).squaredNorm() + w[1] * f.middleRows(8, 9).squaredNorm() +
+             w[2] * f.bottomRows(8).squaredNorm();
+    }
     return sum;
   }
 
 private:
-  // mu / sigma^2 with mu = (c d)^4, d^2 the mean vertex area.
-  double thin_plate_weight(std::size_t e) const
+  // mu / sigma^2 with mu = (c d)^4, d^2 the mean vertex area, times the element's row weights.
+  std::array<double, 3> thin_plate_weights(std::size_t e) const
   {
     const Cell_statistics::Value& v = p_.element_statistics[e];
-    return c4_ * v.spacing2 * v.spacing2 / v.scale2;
+    const double mu = c4_ * v.spacing2 * v.spacing2 / v.scale2;
+    std::array<double, 3> w = thin_plate_row_weights(p_.element_size[e][0], p_.element_size[e][1]);
+    for(double& x : w)
+      x *= mu;
+    return w;
   }
 
   const Fitting_problem& p_;
@@ -220,7 +229,9 @@ Global_fit_report fit_control_points(T_spline_surface<GeomTraits>& surface, Fitt
   for(int it = 0; it < std::max(1, options.iterations); ++it)
   {
     const Fitting_objective objective(p, lambda, options.smoothing);
-    p.system.assemble([&](std::size_t e, Matrix16& m, Matrix16x3& r) { objective(e, m, r); });
+    p.system.assemble([&](std::size_t e, Matrix16& m, Matrix16x3& r, std::array<double, 3>& thin_plate) {
+      objective(e, m, r, thin_plate);
+    });
     Eigen::MatrixXd solution;
     bool solved = p.solver.factorize(p.system.matrix()) && p.solver.solve(p.system.rhs(), solution);
     for(double ridge = 1e-10; !solved && ridge <= 1e-4; ridge *= 100)
