@@ -351,7 +351,7 @@ TEST(TMesh, RebuildingFromTheCellsGivesTheSameBlendingFunctions)
 
 TEST(TMesh, SplittingCellsTogetherEqualsSplittingThemOneAtATime)
 {
-  // split_cells_at_midpoints updates the derived data once; split_cell after every split.
+  // split_cells_at_midpoints updates the derived data once for all its cells.
   for(const Named_surface& n : test_surfaces(5))
   {
     const Mesh& m = n.surface.mesh();
@@ -363,30 +363,8 @@ TEST(TMesh, SplittingCellsTogetherEqualsSplittingThemOneAtATime)
     const std::size_t split = together.split_cells_at_midpoints(asked);
     Mesh one_at_a_time = m;
     std::size_t count = 0;
-    for(const auto& [cell, a] : asked)
-    {
-      const Mesh::Box b = m.cell(cell).box;
-      const Length mx = b.x0 + (b.x1 - b.x0) / 2, my = b.y0 + (b.y1 - b.y0) / 2;
-      const bool sx = (a & 1) && b.x1 - b.x0 >= 2, sy = (a & 2) && b.y1 - b.y0 >= 2;
-      if(sx)
-      {
-        ASSERT_TRUE(one_at_a_time.split_cell(cell, 0, mx).ok) << n.name;
-        for(const Length x : {b.x0 + (mx - b.x0) / 2, mx + (b.x1 - mx) / 2})
-        {
-          if(sy)
-          {
-            const std::size_t half = one_at_a_time.locate_cell(m.cell(cell).rectangle, std::array<Length, 2>{{x, my}},
-                                                               TSF::Direction{{1, 1}});
-            ASSERT_TRUE(one_at_a_time.split_cell(half, 1, my).ok) << n.name;
-          }
-        }
-      }
-      else if(sy)
-      {
-        ASSERT_TRUE(one_at_a_time.split_cell(cell, 1, my).ok) << n.name;
-      }
-      count += sx || sy ? 1 : 0;
-    }
+    for(const auto& a : asked)
+      count += one_at_a_time.split_cells_at_midpoints({a});
     EXPECT_EQ(split, count) << n.name;
     EXPECT_GT(split, 0u) << n.name;
     ASSERT_EQ(together.pieces().size(), one_at_a_time.pieces().size()) << n.name;
@@ -397,6 +375,26 @@ TEST(TMesh, SplittingCellsTogetherEqualsSplittingThemOneAtATime)
     }
     EXPECT_EQ(together.number_of_elements(), one_at_a_time.number_of_elements()) << n.name;
     EXPECT_EQ(together.number_of_control_points(), one_at_a_time.number_of_control_points()) << n.name;
+  }
+}
+
+TEST(TMesh, MidpointSplitsSnapToANeighboursLine)
+{
+  // The bottom row is split at x = 2049; the top cell's midpoint is 2048. Splitting it there
+  // would leave elements one tick wide between the two lines: it is split at 2049 instead.
+  // A line farther than 1/64 of the side (64 ticks here) is not taken.
+  typedef Mesh::Box Box;
+  for(const Length line : {Length(2049), Length(2048 + 40), Length(2048 + 100)})
+  {
+    Mesh m;
+    ASSERT_TRUE(m.initialize_from_cells(rectangle_complex(), {{0, Box{0, 0, line, 1536}}, {0, Box{line, 0, 4096, 1536}},
+                                                              {0, Box{0, 1536, 4096, 3072}}})
+                    .ok);
+    const std::size_t top = m.locate_cell(0, std::array<Length, 2>{{100, 2000}}, TSF::Direction{{1, 1}});
+    ASSERT_EQ(m.split_cells_at_midpoints({{top, 1}}), 1u);
+    const Length expected = line - 2048 <= 64 ? line : 2048;
+    const std::size_t left = m.locate_cell(0, std::array<Length, 2>{{100, 2000}}, TSF::Direction{{1, 1}});
+    EXPECT_EQ(m.cell(left).box.x1, expected) << line;
   }
 }
 

@@ -467,13 +467,37 @@ private:
   // Splits into four (or two when one side is a single tick); false if nothing could be split.
   bool split_in_four(std::size_t c) { return split_at_midpoints(c, 3); }
 
-  // Splits cell c at the integer midpoint of x (axes bit 1: by a vertical line), of y (bit 2) or
-  // of both, where its side is more than one tick; false if nothing could be split.
+  // The integer midpoint of cell c along `axis`, moved onto a knot line that a cell next to it
+  // (same rectangle) already has within 1/64 of its side. Midpoints of odd sides are rounded,
+  // and the hierarchies of neighbouring columns round differently: botijo got a line at
+  // x = 15436969 beside one at 15436970, elements 2^-31 wide that the thin plate could not
+  // weigh and no CAD file can carry.
+  Length snapped_midpoint(std::size_t c, int axis) const
+  {
+    const Box& b = cells_[c].box;
+    const Length lo = b.lo(axis), hi = b.hi(axis), mid = lo + (hi - lo) / 2;
+    Length best = mid, gap = std::max<Length>(1, (hi - lo) / 64) + 1;
+    for(std::size_t d : cells_next_to({c}))
+    {
+      if(d == c || !cells_[d].alive || cells_[d].rectangle != cells_[c].rectangle)
+        continue;
+      for(const Length x : {cells_[d].box.lo(axis), cells_[d].box.hi(axis)})
+        if(x > lo && x < hi && std::abs(x - mid) < gap)
+        {
+          best = x;
+          gap = std::abs(x - mid);
+        }
+    }
+    return best;
+  }
+
+  // Splits cell c at the (snapped) midpoint of x (axes bit 1: by a vertical line), of y (bit 2)
+  // or of both, where its side is more than one tick; false if nothing could be split.
   bool split_at_midpoints(std::size_t c, int axes)
   {
     const Box b = cells_[c].box;
     const bool sx = (axes & 1) && b.x1 - b.x0 >= 2, sy = (axes & 2) && b.y1 - b.y0 >= 2;
-    const Length mx = b.x0 + (b.x1 - b.x0) / 2, my = b.y0 + (b.y1 - b.y0) / 2;
+    const Length mx = sx ? snapped_midpoint(c, 0) : 0, my = sy ? snapped_midpoint(c, 1) : 0;
     if(sx)
     {
       split_cell_raw(c, 0, mx);

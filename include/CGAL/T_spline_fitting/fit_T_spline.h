@@ -400,9 +400,12 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
     if(stagnant_rounds >= max_stagnant_rounds && estimating && correction_weight > 0)
     {
       // The estimate sees only the fit's own samples; before giving up, every round is measured
-      // honestly, so that the distance corrections can act where the estimate is blind.
+      // honestly, so that the distance corrections can act where the estimate is blind. Progress
+      // is then judged among measured rounds: the estimate's best is on another scale (casting's
+      // was 0.75% where the measurement started at 1.76%, so no measured round counted).
       estimating = false;
       stagnant_rounds = 0;
+      best_position_score = best_normal_score = HUGE_VAL;
     }
     if(stagnant_rounds >= max_stagnant_rounds)
     {
