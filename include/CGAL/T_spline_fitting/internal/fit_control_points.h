@@ -132,12 +132,7 @@ public:
       sum += w * l2 / (hy * hy) * (q.transpose() * dy - hy * x.dv).squaredNorm();
     }
     if(c4_ > 0)
-    {
-      const Eigen::Matrix<double, 25, 3> f = thin_plate_factor() * q;
-      const std::array<double, 3> w = thin_plate_weights(e);
-      sum += w[0] * f.topRows(8).squaredNorm() + w[1] * f.middleRows(8, 9).squaredNorm() +
-             w[2] * f.bottomRows(8).squaredNorm();
-    }
+      sum += thin_plate_energy(q, thin_plate_weights(e));
     return sum;
   }
 

@@ -78,13 +78,13 @@ inline const Eigen::Matrix<double, 25, 16>& thin_plate_factor()
 {
   static const Eigen::Matrix<double, 25, 16> factor = [] {
     // d^r/dt^r of a cubic Bezier: 3!/(3-r)! times its r-th differences, in the Bernstein basis of
-    // degree 3 - r; h[r] is the Cholesky factor of that basis's Gram matrix on [0, 1].
-    std::array<Eigen::Matrix4d, 3> difference, h;
+    // degree 3 - r; operators[r] is that, times L^T, L the Cholesky factor of that basis's Gram
+    // matrix on [0, 1].
+    std::array<Eigen::Matrix4d, 3> operators;
     for(int r = 0; r < 3; ++r)
     {
       const int n = 3 - r;
-      difference[std::size_t(r)].setZero();
-      h[std::size_t(r)].setZero();
+      Eigen::Matrix4d difference = Eigen::Matrix4d::Zero(), lt = Eigen::Matrix4d::Zero();
       Eigen::Matrix4d gram = Eigen::Matrix4d::Zero();
       auto binomial = [](int a, int b) {
         double v = 1;
@@ -96,12 +96,12 @@ inline const Eigen::Matrix<double, 25, 16>& thin_plate_factor()
         for(int k = 0; k <= n; ++k)
           gram(i, k) = binomial(n, i) * binomial(n, k) / (double(2 * n + 1) * binomial(2 * n, i + k));
       const Eigen::MatrixXd l = gram.topLeftCorner(n + 1, n + 1).llt().matrixL();
-      h[std::size_t(r)].topLeftCorner(n + 1, n + 1) = l.transpose();
+      lt.topLeftCorner(n + 1, n + 1) = l.transpose();
       const double falling = r == 0 ? 1 : r == 1 ? 3 : 6;
       for(int i = 0; i <= n; ++i)
         for(int k = 0; k <= r; ++k) // r-th forward difference: sum_k (-1)^(r-k) C(r, k) p_(i+k)
-          difference[std::size_t(r)](i, i + k) = falling * ((r - k) % 2 ? -1 : 1) * binomial(r, k);
-      difference[std::size_t(r)] = (h[std::size_t(r)] * difference[std::size_t(r)]).eval();
+          difference(i, i + k) = falling * ((r - k) % 2 ? -1 : 1) * binomial(r, k);
+      operators[std::size_t(r)] = lt * difference;
     }
     // Row blocks: (r_u, r_v) = (2, 0), (1, 1), (0, 2); a row (a, b) of block k is the tensor
     // product of row a of the u operator and row b of the v operator (index i + 4 j of Bezier points).
@@ -110,8 +110,8 @@ inline const Eigen::Matrix<double, 25, 16>& thin_plate_factor()
     int row = 0;
     for(const auto& o : orders)
     {
-      const Eigen::Matrix4d& du = difference[std::size_t(o[0])];
-      const Eigen::Matrix4d& dv = difference[std::size_t(o[1])];
+      const Eigen::Matrix4d& du = operators[std::size_t(o[0])];
+      const Eigen::Matrix4d& dv = operators[std::size_t(o[1])];
       for(int b = 0; b <= 3 - o[1]; ++b)
         for(int a = 0; a <= 3 - o[0]; ++a, ++row)
           for(int j = 0; j < 4; ++j)
@@ -130,14 +130,29 @@ inline std::array<double, 3> thin_plate_row_weights(double hx, double hy)
   return {{hy / (hx * hx * hx), 2 / (hx * hy), hx / (hy * hy * hy)}};
 }
 
+/// The square roots of the row-block weights w, one per row of thin_plate_factor() (blocks of 8,
+/// 9 and 8 rows): K = F^T diag(s)^2 F.
+inline Eigen::Matrix<double, 25, 1> thin_plate_row_scales(const std::array<double, 3>& w)
+{
+  Eigen::Matrix<double, 25, 1> s;
+  s.segment<8>(0).setConstant(std::sqrt(std::max(0.0, w[0])));
+  s.segment<9>(8).setConstant(std::sqrt(std::max(0.0, w[1])));
+  s.segment<8>(17).setConstant(std::sqrt(std::max(0.0, w[2])));
+  return s;
+}
+
+/// The thin-plate energy sum_k w_k |F_k q|^2 of an element with Bezier points q (one column per
+/// coordinate).
+inline double thin_plate_energy(const Eigen::Matrix<double, 16, 3>& q, const std::array<double, 3>& w)
+{
+  return (thin_plate_row_scales(w).asDiagonal() * (thin_plate_factor() * q)).squaredNorm();
+}
+
 /// C K C^T for the extraction C (a row per control point, a column per Bezier point) and the
 /// thin-plate term K = F^T diag(w) F with the row-block weights w, as (C F^T) diag(w) (C F^T)^T.
 inline Eigen::MatrixXd thin_plate_block(const Eigen::Matrix<double, Eigen::Dynamic, 16>& c, const std::array<double, 3>& w)
 {
-  Eigen::MatrixXd g = c * thin_plate_factor().transpose();
-  for(int k = 0, column = 0; k < 3; ++k)
-    for(const int end = column + (k == 1 ? 9 : 8); column < end; ++column)
-      g.col(column) *= std::sqrt(std::max(0.0, w[std::size_t(k)]));
+  const Eigen::MatrixXd g = (c * thin_plate_factor().transpose()) * thin_plate_row_scales(w).asDiagonal();
   return g * g.transpose();
 }
 
