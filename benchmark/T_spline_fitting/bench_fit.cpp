@@ -225,8 +225,10 @@ int main(int argc, char** argv)
       p.complex = l.complex;
       p.chart = l.chart;
       const tsf_test::Uniform_fit u = tsf_test::uniform_fit_baseline(p, j.position, j.normal, 40000);
-      extra = (u.converged ? "uniform " : "uniform NOT converged, last ") + std::to_string(u.control_points) + " cps (" +
-              std::to_string(u.seconds).substr(0, 5) + " s)" + (extra.empty() ? "" : "; " + extra);
+      const std::string closest = u.converged ? "" : ", closest " + std::to_string(u.best_control_points) + " cps at " +
+                                                      std::to_string(100 * u.best_position_error).substr(0, 5) + "%";
+      extra = (u.converged ? "uniform " : "uniform NOT converged, last ") + std::to_string(u.control_points) + " cps" +
+              closest + " (" + std::to_string(u.seconds).substr(0, 5) + " s)" + (extra.empty() ? "" : "; " + extra);
     }
     std::printf("%-16s %6.4f %5.2f | %-5s %6zu %6zu %9.6f %9.6f %7.4f %7.4f | %6.2f %6.2f %6.2f %6.2f | %s\n",
                 j.mesh.c_str(), j.position, j.normal, f.converged ? "yes" : "NO", f.control_points, f.bezier_elements,

@@ -96,7 +96,10 @@ def main():
                     b = subprocess.run([uniform_fit, mesh, str(position), str(normal)], capture_output=True, text=True)
                     if b.returncode == 0:
                         u = json.loads(b.stdout)
-                        cps = u["control_points"] if u["converged"] else f">{u['control_points']}"
+                        best = u.get("best", {})
+                        cps = (u["control_points"] if u["converged"] else
+                               f">{u['control_points']} (closest: {best.get('control_points', '')} at "
+                               f"{100 * best.get('position_error', 0):.3f}%, {best.get('normal_error', 0):.3f})")
                         ratio = (f"{res['control_points'] / u['control_points']:.2f}"
                                  if u["converged"] and res.get("control_points") else "")
                         row += [cps, ratio]

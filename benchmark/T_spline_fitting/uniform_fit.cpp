@@ -4,7 +4,8 @@
 // uniform_fit MESH POSITION_TOLERANCE NORMAL_TOLERANCE: the baseline of the end-to-end table. The
 // same checks and conformal net as tspline_fit, then uniform tensor-product grids (no T-junction,
 // no adaptivity), each finer than the last, fitted by the same global step and measured by the
-// same honest measurement until both tolerances hold. Prints one JSON object on stdout.
+// same honest measurement until both tolerances hold. Prints one JSON object on stdout: the last
+// grid tried (the converged one, if any) and, under "best", the grid that came closest.
 
 #include <CGAL/T_spline_fitting.h>
 
@@ -48,6 +49,8 @@ int main(int argc, char** argv)
   const tsf_test::Uniform_fit u = tsf_test::uniform_fit_baseline(p, position, normal, cap);
   std::cout << "{\"converged\": " << (u.converged ? "true" : "false") << ", \"control_points\": " << u.control_points
             << ", \"position_error\": " << u.position_error << ", \"normal_error\": " << u.normal_error
+            << ", \"best\": {\"control_points\": " << u.best_control_points << ", \"position_error\": " << u.best_position_error
+            << ", \"normal_error\": " << u.best_normal_error << "}"
             << ", \"seconds\": " << u.seconds << "}\n";
   return 0;
 }

@@ -251,6 +251,7 @@ TEST(FitTSpline, AdaptiveFitNeedsAtMostHalfTheControlPointsOfTheUniformBaseline)
   ASSERT_TRUE(f.converged) << f.message;
   const tsf_test::Uniform_fit u = tsf_test::uniform_fit_baseline(bump, 0.001, 0.1);
   ASSERT_TRUE(u.converged);
+  EXPECT_EQ(u.best_control_points, u.control_points); // the converged grid is the closest one
   const double ratio = double(f.control_points) / double(u.control_points);
   std::cout << "bump: adaptive " << f.control_points << " / uniform " << u.control_points << " control points = " << ratio
             << " (uniform search " << u.seconds << " s)\n";

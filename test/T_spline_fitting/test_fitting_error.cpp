@@ -350,6 +350,26 @@ TEST(Fitting_error, the_two_directions_are_measured_separately)
   EXPECT_GE(band.worst_surface_sample.patch, 12u);
 }
 
+TEST(Fitting_error, the_surface_to_mesh_maximum_between_grid_points_is_found)
+{
+  // A flat patch with control point (1, 1) raised by h: z = h B1(u) B1(v), B1(t) = 3 t (1 - t)^2,
+  // highest at u = v = 1/3 with 16 h / 81. The grid of k = 8 samples t = 2/7 and 3/7 around it
+  // and sees 3% less.
+  Patch bump = flat_patch({{0., 0., 0.}}, {{1., 0., 0.}}, {{0., 1., 0.}});
+  const double h = 0.01;
+  bump[1 + 4 * 1][2] = h;
+  const Patch_complex surface = single_patch(bump);
+  const double b = 3. * (2. / 7.) * (5. / 7.) * (5. / 7.);
+  ASSERT_LT(b * b, 0.97 * 16. / 81.);
+  const TSF::Fitting_error e =
+      TSF::measure_fitting_error(plane_mesh(-1., 2., 0., 6), surface, TSF::parameters::samples_per_patch(8));
+  EXPECT_NEAR(e.max_distance_surface_to_mesh, 16. * h / 81., 1e-4 * h);
+  EXPECT_NEAR(e.worst_surface_sample.u, 1. / 3., 0.01);
+  EXPECT_NEAR(e.worst_surface_sample.v, 1. / 3., 0.01);
+  EXPECT_NEAR(e.worst_surface_sample.point[2], e.max_distance_surface_to_mesh, 1e-15);
+  EXPECT_EQ(e.patches[0].max_distance_surface_to_mesh, e.max_distance_surface_to_mesh);
+}
+
 TEST(Fitting_error, a_tilted_patch_has_the_normal_error_of_its_angle)
 {
   const double a = 0.3;

@@ -67,10 +67,8 @@ TEST(TsplineFitCad, ConvertedTorusOpensAsOneClosedShellAtTheReportedDistance)
     EXPECT_LE(occt_to_mesh, 0.002) << cad.out;
     // Mesh to surface: the same samples, foot points found independently: within 5%.
     EXPECT_NEAR(occt_to_surface, ours_to_surface, 0.05 * ours_to_surface) << cad.out;
-    // Surface to mesh: our 8 x 8 grid per patch is a subset of the surface, so it cannot report
-    // more than OpenCASCADE's dense nodes; it reports up to 17% less here (known gap of the
-    // measurement, to be closed by a denser or adaptive grid), so 25% is asserted, not 5%.
-    EXPECT_LE(ours_to_mesh, occt_to_mesh * (1 + 1e-6)) << cad.out;
-    EXPECT_NEAR(occt_to_mesh, ours_to_mesh, 0.25 * occt_to_mesh) << cad.out;
+    // Surface to mesh: our 8 x 8 grid per patch, climbed to the local maxima between its points,
+    // against OpenCASCADE's dense nodes: within 5% too (the grid alone reported up to 17% less).
+    EXPECT_NEAR(occt_to_mesh, ours_to_mesh, 0.05 * occt_to_mesh) << cad.out;
   }
 }

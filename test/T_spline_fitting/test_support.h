@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <sys/wait.h>
@@ -30,17 +31,45 @@ inline std::string find_mesh(const std::string& name)
   return std::string();
 }
 
-/// A fresh scratch folder for the calling test, removed by the OS temp cleanup.
+/// The scratch folder of a test: one folder per process and test (a parameterized test's
+/// "Suite/Name" becomes "Suite_Name").
+inline std::string scratch_dir_of(const ::testing::TestInfo& info)
+{
+  std::string dir = std::string(info.test_suite_name()) + "_" + info.name();
+  for(char& c : dir)
+    if(c == '/')
+      c = '_';
+  return std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/tsf_test_" +
+         std::to_string(::getpid()) + "_" + dir;
+}
+
+/// A fresh scratch folder for the calling test. It is removed when the test passes and kept
+/// when it fails, so that its files can be looked at.
 inline std::string scratch_dir()
 {
-  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string dir = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/tsf_test_" +
-                    std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name();
-  std::string cmd = "rm -rf '" + dir + "' && mkdir -p '" + dir + "'";
-  if(std::system(cmd.c_str()) != 0)
-    ADD_FAILURE() << "cannot create " << dir;
+  const std::string dir = scratch_dir_of(*::testing::UnitTest::GetInstance()->current_test_info());
+  std::error_code error;
+  std::filesystem::remove_all(dir, error);
+  if(!std::filesystem::create_directories(dir, error))
+    ADD_FAILURE() << "cannot create " << dir << ": " << error.message();
   return dir;
 }
+
+class Remove_scratch_of_passed_tests : public ::testing::EmptyTestEventListener
+{
+  void OnTestEnd(const ::testing::TestInfo& info) override
+  {
+    if(!info.result()->Failed())
+    {
+      std::error_code ignored;
+      std::filesystem::remove_all(scratch_dir_of(info), ignored);
+    }
+  }
+};
+
+// Registered before main() runs the tests, once per test program.
+inline const bool scratch_cleanup_registered =
+    (::testing::UnitTest::GetInstance()->listeners().Append(new Remove_scratch_of_passed_tests), true);
 
 inline std::string write_file(const std::string& dir, const std::string& name, const std::string& content)
 {

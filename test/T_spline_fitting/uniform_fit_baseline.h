@@ -32,6 +32,10 @@ struct Uniform_fit
   std::size_t control_points = 0;
   double position_error = 0, normal_error = 0; ///< honest, of the last grid tried
   double seconds = 0;                           ///< all grids tried, fits and measurements
+  /// The grid with the smallest product max(1, position error / tolerance) * max(1, normal error /
+  /// tolerance), the score by which the adaptive fit keeps its best surface.
+  std::size_t best_control_points = 0;
+  double best_position_error = 0, best_normal_error = 0;
 };
 
 inline Uniform_fit uniform_fit_baseline(const Parameterized_mesh& p, double position_tolerance, double normal_tolerance,
@@ -86,6 +90,16 @@ inline Uniform_fit uniform_fit_baseline(const Parameterized_mesh& p, double posi
     result.control_points = surface.number_of_control_points();
     result.position_error = e.relative_Hausdorff_distance;
     result.normal_error = e.max_cell_normal_error;
+    const auto score = [&](double position, double normal) {
+      return std::max(1.0, position / position_tolerance) * std::max(1.0, normal / normal_tolerance);
+    };
+    if(result.best_control_points == 0 ||
+       score(result.position_error, result.normal_error) < score(result.best_position_error, result.best_normal_error))
+    {
+      result.best_control_points = result.control_points;
+      result.best_position_error = result.position_error;
+      result.best_normal_error = result.normal_error;
+    }
     if(e.relative_Hausdorff_distance <= position_tolerance && e.max_cell_normal_error <= normal_tolerance)
     {
       result.converged = true;

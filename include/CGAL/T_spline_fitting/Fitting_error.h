@@ -85,7 +85,7 @@ struct Fitting_error
   double rms_distance_mesh_to_surface = 0., relative_rms_distance_mesh_to_surface = 0.;
   Mesh_sample worst_mesh_sample;
 
-  /// Surface to mesh, over a k x k grid on every patch.
+  /// Surface to mesh, over a k x k grid on every patch and the local maxima near its farthest points.
   double max_distance_surface_to_mesh = 0., relative_max_distance_surface_to_mesh = 0.;
   Surface_sample worst_surface_sample;
 

@@ -41,7 +41,9 @@ namespace T_spline_fitting {
 ///   point on `surface` (Newton on the Bezier patches, seeded from a tessellation, continued
 ///   across patch sides); the maximum and the root mean square over these samples;
 /// - surface to mesh: from a k x k grid on every patch (sides included) to the closest point of
-///   `mesh` (AABB tree);
+///   `mesh` (AABB tree), then, on every patch whose grid comes within half of the largest grid
+///   distance, from its farthest grid point uphill in (u, v) to the local maximum (to 1/64 of the
+///   grid spacing);
 /// - per patch: the largest distance of either direction attributed to it (mesh samples whose
 ///   foot point lies on it, its own grid) and the mean and largest normal error |n_mesh - n_S|
 ///   over its normal samples: every mesh sample with its foot point on it (the mesh normal there
@@ -269,30 +271,85 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
     if(worst_closest == closest.size() || closest[s].distance > closest[worst_closest].distance)
       worst_closest = s;
   }
-  // The grid point and its closest mesh point (found again: the grid's queries kept only the face).
-  auto surface_sample = [&](std::size_t s, Fitting_error::Surface_sample& w) {
+  // The farthest point of a patch lies between its grid points in general (a bump's top at
+  // u = 1/3 is 3% higher than the grid of k = 8 says). From the farthest grid point of every patch
+  // that comes within half of the largest grid distance, a pattern search in (u, v) climbs the
+  // distance to the mesh: steps of half the grid spacing, halved down to 1/64 of it.
+  struct Farthest
+  {
+    double u = 0, v = 0, distance = -1; ///< negative: no grid point on the patch
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  };
+  std::vector<Farthest> farthest(surface.faces.size());
+  auto distance_to_mesh = [&](const Eigen::Vector3d& q) {
+    return std::sqrt(CGAL::to_double(tree.squared_distance(Point_3(q[0], q[1], q[2]))));
+  };
+  const double climb_from = worst_closest < closest.size() ? 0.5 * closest[worst_closest].distance : infinity;
+  internal::for_each_index<ConcurrencyTag>(surface.faces.size(), [&](std::size_t p) {
+    const std::size_t s = farthest_grid_point_of_patch[p];
+    if(s == closest.size())
+      return;
+    Farthest& f = farthest[p];
     const internal::Patch_parameter where = grid.parameter(s);
-    w.patch = where.patch;
-    w.u = where.u;
-    w.v = where.v;
-    const Eigen::Vector3d& q = grid.point(s);
-    w.point = to_point(q);
+    f.u = where.u;
+    f.v = where.v;
+    f.distance = closest[s].distance;
+    f.point = grid.point(s);
+    if(!has_mesh || !(f.distance >= climb_from))
+      return;
+    for(double step = 0.5 / double(k - 1); step >= 1. / (64. * double(k - 1)); step *= 0.5)
+      for(bool moved = true; moved;)
+      {
+        moved = false;
+        const double u0 = f.u, v0 = f.v;
+        for(int du = -1; du <= 1; ++du)
+          for(int dv = -1; dv <= 1; ++dv)
+          {
+            const double u = (std::min)(1., (std::max)(0., u0 + du * step));
+            const double v = (std::min)(1., (std::max)(0., v0 + dv * step));
+            if(u == u0 && v == v0)
+              continue;
+            const Eigen::Vector3d q = evaluate(p, u, v).point;
+            const double d = distance_to_mesh(q);
+            if(d > f.distance)
+            {
+              f = Farthest{u, v, d, q};
+              moved = true;
+            }
+          }
+      }
+  });
+  for(std::size_t p = 0; p < surface.faces.size(); ++p)
+    if(farthest[p].distance >= 0.)
+      result.patches[p].max_distance_surface_to_mesh = farthest[p].distance;
+
+  // The farthest point of a patch and its closest mesh point.
+  auto surface_sample = [&](std::size_t p, Fitting_error::Surface_sample& w) {
+    const Farthest& f = farthest[p];
+    w.patch = p;
+    w.u = f.u;
+    w.v = f.v;
+    w.point = to_point(f.point);
     if(has_mesh)
     {
-      const auto hit = tree.closest_point_and_primitive(Point_3(q[0], q[1], q[2]));
-      w.face = closest[s].face;
+      const auto hit = tree.closest_point_and_primitive(Point_3(f.point[0], f.point[1], f.point[2]));
+      w.face = get(fim, hit.second);
       w.closest_point = Point{{CGAL::to_double(hit.first.x()), CGAL::to_double(hit.first.y()),
                                CGAL::to_double(hit.first.z())}};
     }
   };
-  if(worst_closest < closest.size())
+  std::size_t worst_patch = surface.faces.size();
+  for(std::size_t p = 0; p < surface.faces.size(); ++p)
+    if(farthest[p].distance >= 0. && (worst_patch == surface.faces.size() || farthest[p].distance > farthest[worst_patch].distance))
+      worst_patch = p;
+  if(worst_patch < surface.faces.size())
   {
-    surface_sample(worst_closest, result.worst_surface_sample);
-    result.max_distance_surface_to_mesh = closest[worst_closest].distance;
+    surface_sample(worst_patch, result.worst_surface_sample);
+    result.max_distance_surface_to_mesh = farthest[worst_patch].distance;
   }
   internal::for_each_index<ConcurrencyTag>(result.patches.size(), [&](std::size_t p) {
-    if(farthest_grid_point_of_patch[p] < closest.size())
-      surface_sample(farthest_grid_point_of_patch[p], result.patches[p].farthest_surface_sample);
+    if(farthest[p].distance >= 0.)
+      surface_sample(p, result.patches[p].farthest_surface_sample);
     if(farthest_foot_of_patch[p] < feet.size())
       mesh_sample(farthest_foot_of_patch[p], result.patches[p].farthest_mesh_sample);
   });
