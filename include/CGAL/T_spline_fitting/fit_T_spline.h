@@ -46,7 +46,8 @@ namespace T_spline_fitting {
 
 /// Fits `surface` on the layout `complex` to `mesh`, whose vertex of index i (by the vertex index
 /// map) lies at `chart[i]`. On return `surface` is the converged surface, or the best one found
-/// (smallest product of the factors by which the tolerances are missed) when the fit stops early;
+/// when the fit stops early (within the position tolerance if any measured surface was, then the
+/// smallest product of the factors by which the tolerances are missed);
 /// the result says which, with the honest measurement of the returned surface.
 ///
 /// Data of the fit: every vertex at its chart point (position, weighted by its area), the midpoint
@@ -280,6 +281,7 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
   // The best honestly measured surface (see `score` below).
   std::optional<Surface> best;
   double best_score = 0;
+  bool best_meets_position = false;
   auto measure = [&](Fitting_round& round) {
     const auto t = std::chrono::steady_clock::now();
     Fitting_error e = measure_fitting_error(mesh, make_bezier_patch_complex(surface), np);
@@ -287,14 +289,18 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
     round.position_error = e.relative_Hausdorff_distance;
     round.normal_error = e.max_cell_normal_error;
     round.error_seconds += seconds_since(t);
-    // The product of the factors by which each tolerance is missed: when one of them is stuck (a
-    // normal error on a defect of the mesh), the other still decides.
+    // A surface within the position tolerance beats one that is not: the distance is what the
+    // user asked for first, and the normal error is often held by defects of the mesh (rocker_arm
+    // at 0.2% kept 0.318% / normal 0.60 over 0.176% / 1.09). Then the product of the factors by
+    // which each tolerance is missed: when one of them is stuck, the other still decides.
+    const bool meets_position = e.relative_Hausdorff_distance <= position_tolerance;
     const double score = std::max(1.0, e.relative_Hausdorff_distance / position_tolerance) *
                          std::max(1.0, e.max_cell_normal_error / normal_tolerance);
-    if(!best || score < best_score)
+    if(!best || (meets_position && !best_meets_position) || (meets_position == best_meets_position && score < best_score))
     {
       best = surface;
       best_score = score;
+      best_meets_position = meets_position;
       result.error = e;
     }
     return e;
