@@ -83,7 +83,8 @@ bool read_shape(const std::string& path, TopoDS_Shape& shape, int& roots)
 // with a chord deflection of `deflection` (its nodes are the samples of the shape); false if a
 // face has no triangulation.
 bool two_sided_distance(const TopoDS_Shape& shape, const Mesh& mesh, double deflection, double& to_shape,
-                        double& to_mesh, std::size_t& tessellation_triangles)
+                        K::Point_3& farthest_from_shape, double& to_mesh, K::Point_3& farthest_from_mesh,
+                        std::size_t& tessellation_triangles)
 {
   BRepMesh_IncrementalMesh(shape, deflection, false, 0.1, true);
   std::vector<K::Triangle_3> triangles;
@@ -119,7 +120,12 @@ bool two_sided_distance(const TopoDS_Shape& shape, const Mesh& mesh, double defl
   to_shape = to_mesh = 0;
   // The mesh is sampled at its vertices, edge midpoints and face centroids.
   auto to_shape_from = [&](const K::Point_3& p) {
-    to_shape = (std::max)(to_shape, std::sqrt(shape_tree.squared_distance(p)));
+    const double d = std::sqrt(shape_tree.squared_distance(p));
+    if(d > to_shape)
+    {
+      to_shape = d;
+      farthest_from_shape = p;
+    }
   };
   for(const K::Point_3& p : mesh.points())
     to_shape_from(p);
@@ -132,7 +138,14 @@ bool two_sided_distance(const TopoDS_Shape& shape, const Mesh& mesh, double defl
                                  mesh.point(target(next(h, mesh), mesh))));
   }
   for(const K::Point_3& p : nodes)
-    to_mesh = (std::max)(to_mesh, std::sqrt(mesh_tree.squared_distance(p)));
+  {
+    const double d = std::sqrt(mesh_tree.squared_distance(p));
+    if(d > to_mesh)
+    {
+      to_mesh = d;
+      farthest_from_mesh = p;
+    }
+  }
   return true;
 }
 
@@ -142,7 +155,8 @@ int usage()
                "Reads the file with OpenCASCADE and prints faces, shells, shared and free edges,\n"
                "validity and bounding box; with --distance-to, the largest distances between the\n"
                "shape and MESH (OFF, OBJ, PLY, STL) in both directions, absolute and relative to the\n"
-               "mesh's bounding-box diagonal. Exit codes: 0 valid, 1 bad usage, 2 unreadable, 3 not valid.\n";
+               "mesh's bounding-box diagonal, and where they are. Exit codes: 0 valid, 1 bad usage,\n"
+               "2 unreadable, 3 not valid.\n";
   return 1;
 }
 
@@ -221,16 +235,19 @@ int main(int argc, char** argv)
     const double diagonal = std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
                                       CGAL::square(b.zmax() - b.zmin()));
     double to_shape = 0, to_mesh = 0;
+    K::Point_3 at_mesh = CGAL::ORIGIN, at_shape = CGAL::ORIGIN;
     std::size_t triangles = 0;
     // A chord error far below any tolerance worth asking for (1e-5 of the diagonal).
-    if(!two_sided_distance(shape, mesh, 1e-5 * diagonal, to_shape, to_mesh, triangles))
+    if(!two_sided_distance(shape, mesh, 1e-5 * diagonal, to_shape, at_mesh, to_mesh, at_shape, triangles))
     {
       std::cerr << "cad_check: OpenCASCADE could not tessellate every face\n";
       return 3;
     }
     std::cout << "tessellation  " << triangles << " triangles (chord deflection " << 1e-5 * diagonal << ")\n"
-              << "mesh->shape   " << to_shape << " (relative " << to_shape / diagonal << ")\n"
-              << "shape->mesh   " << to_mesh << " (relative " << to_mesh / diagonal << ")\n";
+              << "mesh->shape   " << to_shape << " (relative " << to_shape / diagonal << ") at the mesh point ("
+              << at_mesh << ")\n"
+              << "shape->mesh   " << to_mesh << " (relative " << to_mesh / diagonal << ") at the shape point ("
+              << at_shape << ")\n";
   }
   return valid ? 0 : 3;
 }

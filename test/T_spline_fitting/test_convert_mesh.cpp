@@ -261,6 +261,33 @@ TEST(ConvertMesh, MissedPositionToleranceNamesTheSpikes)
   EXPECT_EQ(TSF::internal::spike_explanation(faceting, e, 0.006), "");
 }
 
+// A missed position tolerance at a kink of the boundary (a ragged scan rim): the explanation says
+// so when the farthest mesh sample lies within the kink's longer border edge of it.
+TEST(ConvertMesh, MissedPositionToleranceNamesABoundaryKink)
+{
+  TSF::Mesh_faceting faceting;
+  faceting.boundary_kinks = 48;
+  TSF::Mesh_faceting::Boundary_kink kink;
+  kink.point = {{205, 63.7, 217}};
+  kink.turn = 2.0;
+  kink.length = 0.003;
+  faceting.sharpest_boundary_kinks = {kink};
+  TSF::Fitting_error e;
+  e.bbox_diagonal = 240;
+  e.relative_max_distance_mesh_to_surface = e.relative_Hausdorff_distance = 0.0068;
+  e.max_distance_mesh_to_surface = e.Hausdorff_distance = 0.0068 * 240;
+  e.worst_mesh_sample.point = {{205.5, 63.7, 217}};
+
+  std::string why = TSF::internal::boundary_kink_explanation(faceting, e);
+  EXPECT_NE(why.find("there the mesh's boundary turns back at a kink at (205, 63.7, 217), by 115 degrees"),
+            std::string::npos) << why;
+  EXPECT_NE(why.find("48 such kinks"), std::string::npos) << why;
+  EXPECT_NE(why.find("smooth the boundary"), std::string::npos) << why;
+
+  e.worst_mesh_sample.point = {{206, 63.7, 217}}; // farther than the kink's edge (0.72)
+  EXPECT_EQ(TSF::internal::boundary_kink_explanation(faceting, e), "");
+}
+
 // On genus >= 2 the worst normal cells can sit at the zeros of the form (eight): the explanation
 // names the extraordinary point when it lies within twice the worst cell's size on the surface.
 TEST(ConvertMesh, MissedNormalToleranceNamesANearbyExtraordinaryPoint)

@@ -152,6 +152,30 @@ TEST(MeshFaceting, FindsASpikeAndItsHeight)
   EXPECT_EQ(TSF::mesh_faceting(m).spikes, 0u);
 }
 
+TEST(MeshFaceting, FindsTheKinksOfTheBoundary)
+{
+  // The square's corners turn by 90 degrees over edges as long as the others: no kinks.
+  Mesh m = rough_plane(10, 0);
+  EXPECT_EQ(TSF::mesh_faceting(m).boundary_kinks, 0u);
+  // Border vertex 5, (0.5, 0, 0), moved back to (0.39, -0.02, 0): a hook whose first edge,
+  // 0.0224 long, is shorter than half the median edge (0.1). The border turns back at both of
+  // its ends, vertex 4 (0.4, 0, 0) and vertex 5; vertex 6 turns little.
+  m.point(Mesh::Vertex_index(5)) = K::Point_3(0.39, -0.02, 0);
+  const TSF::Mesh_faceting f = TSF::mesh_faceting(m);
+  ASSERT_EQ(f.boundary_kinks, 2u);
+  ASSERT_EQ(f.sharpest_boundary_kinks.size(), 2u);
+  const double in_x = -0.01, in_y = -0.02, out_x = 0.21, out_y = 0.02;
+  const double in = std::hypot(in_x, in_y), out = std::hypot(out_x, out_y);
+  const double diagonal = std::sqrt(1 + 1.02 * 1.02);
+  EXPECT_NEAR(f.sharpest_boundary_kinks[0].turn, std::acos((in_x * out_x + in_y * out_y) / (in * out)), 1e-12);
+  EXPECT_NEAR(f.sharpest_boundary_kinks[0].point[0], 0.39, 1e-15);
+  EXPECT_NEAR(f.sharpest_boundary_kinks[0].length, out / diagonal, 1e-12);
+  EXPECT_NEAR(f.sharpest_boundary_kinks[1].turn, std::acos(in_x * 0.1 / (in * 0.1)), 1e-12);
+  EXPECT_NEAR(f.sharpest_boundary_kinks[1].point[0], 0.4, 1e-15);
+  // A closed mesh has no border, hence no kinks.
+  EXPECT_EQ(TSF::mesh_faceting(torus(32, 16)).boundary_kinks, 0u);
+}
+
 TEST(MeshFaceting, CornersAndSmoothSurfacesHaveNoSpikes)
 {
   const Mesh c = cube(4);

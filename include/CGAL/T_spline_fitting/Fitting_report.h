@@ -131,6 +131,17 @@ inline internal::Json to_json(const Fitting_report& r)
       highest.push_back(one);
     }
     f["highest_spikes"] = highest;
+    f["boundary_kinks"] = r.faceting->boundary_kinks;
+    Json sharpest = Json::array();
+    for(const Mesh_faceting::Boundary_kink& kink : r.faceting->sharpest_boundary_kinks)
+    {
+      Json one = Json::object();
+      one["point"] = Json::array_of(kink.point);
+      one["turn_degrees"] = kink.turn * 180 / 3.14159265358979323846;
+      one["length"] = kink.length;
+      sharpest.push_back(one);
+    }
+    f["sharpest_boundary_kinks"] = sharpest;
     in["faceting"] = f;
   }
   in["checks"] = to_json(r.input);

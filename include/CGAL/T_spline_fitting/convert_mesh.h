@@ -180,6 +180,30 @@ inline std::string spike_explanation(const Mesh_faceting& faceting, const Fittin
   return out.str();
 }
 
+/// When the position tolerance was missed at the mesh's border: its kinks, and whether the largest
+/// distance is at one of them (within the longer of the kink's border edges). Empty otherwise.
+inline std::string boundary_kink_explanation(const Mesh_faceting& faceting, const Fitting_error& e)
+{
+  const auto& p = e.worst_mesh_sample.point;
+  for(const Mesh_faceting::Boundary_kink& k : faceting.sharpest_boundary_kinks)
+  {
+    const double d = std::sqrt((p[0] - k.point[0]) * (p[0] - k.point[0]) + (p[1] - k.point[1]) * (p[1] - k.point[1]) +
+                               (p[2] - k.point[2]) * (p[2] - k.point[2]));
+    if(e.largest_distance_is_surface_to_mesh() || d > k.length * e.bbox_diagonal)
+      continue;
+    std::ostringstream out;
+    out.precision(3);
+    out << "; there the mesh's boundary turns back at a kink at (" << k.point[0] << ", " << k.point[1] << ", "
+        << k.point[2] << "), by " << k.turn * 180 / 3.14159265358979323846
+        << " degrees over an edge shorter than half the median edge (the mesh has " << faceting.boundary_kinks
+        << " such kink" << (faceting.boundary_kinks == 1 ? "" : "s") << "): the surface's edge is a smooth curve "
+        << "through the boundary and follows such a hook only with cells smaller than the faces; smooth the boundary "
+        << "there, or loosen the position tolerance";
+    return out.str();
+  }
+  return std::string();
+}
+
 /// When a tolerance was missed: where the largest distance is, whether the mesh's own facets
 /// (Fitting_report::faceting) explain it, and where the worst normal cell is, how large, how many
 /// mesh samples are nearest to it and whether an extraordinary point is next to it. Empty when
@@ -212,7 +236,8 @@ std::string tolerance_miss_explanation(const Fitting_report& report, const T_spl
         << "about " << 50 * report.faceting->sagitta_max << "% to both their ends and their midpoints: a finer or "
         << "smoother input mesh, or larger tolerances, are needed";
   if(e.relative_Hausdorff_distance > report.position_tolerance && report.faceting)
-    out << spike_explanation(*report.faceting, e, report.position_tolerance);
+    out << spike_explanation(*report.faceting, e, report.position_tolerance)
+        << boundary_kink_explanation(*report.faceting, e);
   if(e.max_cell_normal_error > report.normal_tolerance && e.worst_normal_cell < surface.number_of_bezier_elements())
   {
     const T_mesh::Element& el = surface.mesh().elements()[e.worst_normal_cell];

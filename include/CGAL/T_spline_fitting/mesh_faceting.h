@@ -19,6 +19,11 @@
 //   steeply as the spike, while the vertex normals around it say that the surface is flat there,
 //   so the two tolerances cannot both hold near a spike higher than the position tolerance.
 //   Cube corners and creases are not spikes: there the neighbours bend with the vertex.
+// - Boundary kinks: a border vertex where the border turns back, by 90 degrees or more, over an
+//   edge shorter than half the median edge (the ragged rim of a scan). The surface's edge is a
+//   smooth curve through the border; it follows such a hook only with cells smaller than the
+//   faces, which the refinement does not make, so the position tolerance can fail there. A
+//   square's corners are no kinks: their edges are as long as the others.
 
 #ifndef CGAL_T_SPLINE_FITTING_MESH_FACETING_H
 #define CGAL_T_SPLINE_FITTING_MESH_FACETING_H
@@ -47,6 +52,7 @@ namespace T_spline_fitting {
 /// it): its mean, 90th percentile and maximum over the faces (degenerate faces left out).
 /// Positions: the sagitta |(n_b - n_a) . (b - a)| / 8 of every edge, with the corner normals n,
 /// relative to the bounding-box diagonal: its 99th percentile and maximum. Spikes: see Spike.
+/// Boundary kinks: see Boundary_kink.
 struct Mesh_faceting
 {
   double normal_mean = 0;
@@ -70,6 +76,19 @@ struct Mesh_faceting
   static constexpr double spike_ring_flatness = 0.2;
   std::size_t spikes = 0;
   std::vector<Spike> highest_spikes; ///< the highest ones (at most 10), highest first
+
+  /// A border vertex where the border turns by at least `kink_turn` radians, with one of its two
+  /// border edges shorter than `kink_edge_share` times the median edge length of the mesh.
+  struct Boundary_kink
+  {
+    std::array<double, 3> point{{0, 0, 0}};
+    double turn = 0;   ///< radians, pi when the border doubles back
+    double length = 0; ///< the longer of its two border edges, relative to the bounding-box diagonal
+  };
+  static constexpr double kink_turn = 1.5707963267948966;
+  static constexpr double kink_edge_share = 0.5;
+  std::size_t boundary_kinks = 0;
+  std::vector<Boundary_kink> sharpest_boundary_kinks; ///< the sharpest ones (at most 10), sharpest first
 };
 
 namespace internal {
@@ -205,6 +224,34 @@ Mesh_faceting mesh_faceting(const TriangleMesh& mesh, const NamedParameters& np 
   double p99 = 0;
   result.sagitta_max = internal::largest_and_percentile(sagitta, 0.99, p99);
   result.sagitta_percentile_99 = p99;
+
+  std::vector<double> lengths;
+  for(auto e : edges(mesh))
+    lengths.push_back((point[get(vim, target(halfedge(e, mesh), mesh))] - point[get(vim, source(halfedge(e, mesh), mesh))]).norm());
+  double median_length = 0;
+  internal::largest_and_percentile(lengths, 0.5, median_length);
+  for(auto h : halfedges(mesh))
+  {
+    if(!is_border(h, mesh) || !(diagonal > 0))
+      continue;
+    // Along the hole: a -> v on h, v -> b on the next border halfedge.
+    const Eigen::Vector3d& a = point[get(vim, source(h, mesh))];
+    const Eigen::Vector3d& v = point[get(vim, target(h, mesh))];
+    const Eigen::Vector3d& b = point[get(vim, target(next(h, mesh), mesh))];
+    const double in = (v - a).norm(), out = (b - v).norm();
+    if(!(in > 0) || !(out > 0) || (std::min)(in, out) >= Mesh_faceting::kink_edge_share * median_length)
+      continue;
+    const double turn = std::acos(std::clamp((v - a).dot(b - v) / (in * out), -1.0, 1.0));
+    if(turn < Mesh_faceting::kink_turn)
+      continue;
+    ++result.boundary_kinks;
+    result.sharpest_boundary_kinks.push_back(
+        Mesh_faceting::Boundary_kink{{{v[0], v[1], v[2]}}, turn, (std::max)(in, out) / diagonal});
+  }
+  std::sort(result.sharpest_boundary_kinks.begin(), result.sharpest_boundary_kinks.end(),
+            [](const Mesh_faceting::Boundary_kink& a, const Mesh_faceting::Boundary_kink& b) { return a.turn > b.turn; });
+  if(result.sharpest_boundary_kinks.size() > 10)
+    result.sharpest_boundary_kinks.resize(10);
 
   for(auto v : vertices(mesh))
     if(auto spike = diagonal > 0 ? internal::spike_at(v, mesh, vpm, diagonal) : std::nullopt)
