@@ -43,7 +43,7 @@ namespace T_spline_fitting {
 /// - surface to mesh: from a k x k grid on every patch (sides included) to the closest point of
 ///   `mesh` (AABB tree), then, on every patch whose grid comes within half of the largest grid
 ///   distance, from its farthest grid point uphill in (u, v) to the local maximum (to 1/64 of the
-///   grid spacing);
+///   grid spacing); patches within 3/4 of it are first sampled on a 4 times denser grid;
 /// - per patch: the largest distance of either direction attributed to it (mesh samples whose
 ///   foot point lies on it, its own grid) and the mean and largest normal error |n_mesh - n_S|
 ///   over its normal samples: every mesh sample with its foot point on it (the mesh normal there
@@ -274,7 +274,11 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
   // The farthest point of a patch lies between its grid points in general (a bump's top at
   // u = 1/3 is 3% higher than the grid of k = 8 says). From the farthest grid point of every patch
   // that comes within half of the largest grid distance, a pattern search in (u, v) climbs the
-  // distance to the mesh: steps of half the grid spacing, halved down to 1/64 of it.
+  // distance to the mesh: steps of half the grid spacing, halved down to 1/64 of it. The distance
+  // to a faceted mesh has many local maxima (along a ridge of 3holes the climb from the grid's
+  // farthest point stopped 9% below the patch's maximum), so the patches within 3/4 of the
+  // largest grid distance, which can hold the overall maximum, are first sampled 4 times more
+  // densely, and the climb starts from the farthest of those points.
   struct Farthest
   {
     double u = 0, v = 0, distance = -1; ///< negative: no grid point on the patch
@@ -284,7 +288,8 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
   auto distance_to_mesh = [&](const Eigen::Vector3d& q) {
     return std::sqrt(CGAL::to_double(tree.squared_distance(Point_3(q[0], q[1], q[2]))));
   };
-  const double climb_from = worst_closest < closest.size() ? 0.5 * closest[worst_closest].distance : infinity;
+  const double largest_on_grid = worst_closest < closest.size() ? closest[worst_closest].distance : infinity;
+  const double climb_from = 0.5 * largest_on_grid, densify_from = 0.75 * largest_on_grid;
   internal::for_each_index<ConcurrencyTag>(surface.faces.size(), [&](std::size_t p) {
     const std::size_t s = farthest_grid_point_of_patch[p];
     if(s == closest.size())
@@ -297,7 +302,17 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
     f.point = grid.point(s);
     if(!has_mesh || !(f.distance >= climb_from))
       return;
-    for(double step = 0.5 / double(k - 1); step >= 1. / (64. * double(k - 1)); step *= 0.5)
+    const std::size_t n = f.distance >= densify_from ? 4 * (k - 1) : k - 1; // grid intervals
+    for(std::size_t i = 0; n > k - 1 && i <= n; ++i)
+      for(std::size_t j = 0; j <= n; ++j)
+      {
+        const double u = double(i) / double(n), v = double(j) / double(n);
+        const Eigen::Vector3d q = evaluate(p, u, v).point;
+        const double d = distance_to_mesh(q);
+        if(d > f.distance)
+          f = Farthest{u, v, d, q};
+      }
+    for(double step = 0.5 / double(n); step >= 1. / (64. * double(k - 1)); step *= 0.5)
       for(bool moved = true; moved;)
       {
         moved = false;
