@@ -180,8 +180,9 @@ inline std::string spike_explanation(const Mesh_faceting& faceting, const Fittin
   return out.str();
 }
 
-/// When the position tolerance was missed at the mesh's border: its kinks, and whether the largest
-/// distance is at one of them (within the longer of the kink's border edges). Empty otherwise.
+/// When the farthest mesh sample (the largest distance being mesh to surface) lies at a kink of
+/// the mesh's border (within the longer of the kink's border edges): that kink and how many there
+/// are. Empty otherwise.
 inline std::string boundary_kink_explanation(const Mesh_faceting& faceting, const Fitting_error& e)
 {
   const auto& p = e.worst_mesh_sample.point;
