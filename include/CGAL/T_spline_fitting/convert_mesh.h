@@ -21,6 +21,7 @@
 #include <CGAL/boost/graph/copy_face_graph.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iterator>
 #include <sstream>
@@ -143,6 +144,11 @@ int extraordinary_point_valence_near(const T_spline_surface<GeomTraits>& surface
   return 0;
 }
 
+inline double distance_between(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
 /// When the position tolerance was missed: the spikes of the mesh higher than it (a smooth
 /// surface within the tolerance of such a tip bends as steeply as the spike, against the normal
 /// tolerance), and whether the largest distance is at one of them. Empty without such spikes.
@@ -165,8 +171,7 @@ inline std::string spike_explanation(const Mesh_faceting& faceting, const Fittin
   for(const Mesh_faceting::Spike& s : faceting.highest_spikes)
   {
     const auto& p = e.worst_mesh_sample.point;
-    const double d = std::sqrt((p[0] - s.point[0]) * (p[0] - s.point[0]) + (p[1] - s.point[1]) * (p[1] - s.point[1]) +
-                               (p[2] - s.point[2]) * (p[2] - s.point[2]));
+    const double d = distance_between(p, s.point);
     if(e.relative_max_distance_mesh_to_surface > position_tolerance && d <= s.height * e.bbox_diagonal)
     {
       out << "; the largest distance is at the spike at (" << s.point[0] << ", " << s.point[1] << ", " << s.point[2]
@@ -188,8 +193,7 @@ inline std::string boundary_kink_explanation(const Mesh_faceting& faceting, cons
   const auto& p = e.worst_mesh_sample.point;
   for(const Mesh_faceting::Boundary_kink& k : faceting.sharpest_boundary_kinks)
   {
-    const double d = std::sqrt((p[0] - k.point[0]) * (p[0] - k.point[0]) + (p[1] - k.point[1]) * (p[1] - k.point[1]) +
-                               (p[2] - k.point[2]) * (p[2] - k.point[2]));
+    const double d = distance_between(p, k.point);
     if(e.largest_distance_is_surface_to_mesh() || d > k.length * e.bbox_diagonal)
       continue;
     std::ostringstream out;

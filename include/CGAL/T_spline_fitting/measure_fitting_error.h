@@ -302,16 +302,19 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
     f.point = grid.point(s);
     if(!has_mesh || !(f.distance >= climb_from))
       return;
+    // Whether (u, v) is farther from the mesh than the farthest point so far (which it becomes).
+    auto farther = [&](double u, double v) {
+      const Eigen::Vector3d q = evaluate(p, u, v).point;
+      const double d = distance_to_mesh(q);
+      if(!(d > f.distance))
+        return false;
+      f = Farthest{u, v, d, q};
+      return true;
+    };
     const std::size_t n = f.distance >= densify_from ? 4 * (k - 1) : k - 1; // grid intervals
     for(std::size_t i = 0; n > k - 1 && i <= n; ++i)
       for(std::size_t j = 0; j <= n; ++j)
-      {
-        const double u = double(i) / double(n), v = double(j) / double(n);
-        const Eigen::Vector3d q = evaluate(p, u, v).point;
-        const double d = distance_to_mesh(q);
-        if(d > f.distance)
-          f = Farthest{u, v, d, q};
-      }
+        farther(double(i) / double(n), double(j) / double(n));
     for(double step = 0.5 / double(n); step >= 1. / (64. * double(k - 1)); step *= 0.5)
       for(bool moved = true; moved;)
       {
@@ -322,15 +325,8 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
           {
             const double u = (std::min)(1., (std::max)(0., u0 + du * step));
             const double v = (std::min)(1., (std::max)(0., v0 + dv * step));
-            if(u == u0 && v == v0)
-              continue;
-            const Eigen::Vector3d q = evaluate(p, u, v).point;
-            const double d = distance_to_mesh(q);
-            if(d > f.distance)
-            {
-              f = Farthest{u, v, d, q};
+            if((u != u0 || v != v0) && farther(u, v))
               moved = true;
-            }
           }
       }
   });

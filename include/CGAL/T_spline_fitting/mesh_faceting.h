@@ -213,10 +213,11 @@ Mesh_faceting mesh_faceting(const TriangleMesh& mesh, const NamedParameters& np 
     result.normal_mean += d / double(deviation.size());
 
   const double diagonal = (hi - lo).norm();
-  std::vector<double> sagitta;
+  std::vector<double> sagitta, lengths;
   for(auto e : edges(mesh))
   {
     const std::size_t a = get(vim, source(halfedge(e, mesh), mesh)), b = get(vim, target(halfedge(e, mesh), mesh));
+    lengths.push_back((point[b] - point[a]).norm());
     if(vertex_normal[a].norm() > 0 && vertex_normal[b].norm() > 0 && diagonal > 0)
       sagitta.push_back(std::abs((vertex_normal[b].normalized() - vertex_normal[a].normalized()).dot(point[b] - point[a])) /
                         (8 * diagonal));
@@ -225,9 +226,6 @@ Mesh_faceting mesh_faceting(const TriangleMesh& mesh, const NamedParameters& np 
   result.sagitta_max = internal::largest_and_percentile(sagitta, 0.99, p99);
   result.sagitta_percentile_99 = p99;
 
-  std::vector<double> lengths;
-  for(auto e : edges(mesh))
-    lengths.push_back((point[get(vim, target(halfedge(e, mesh), mesh))] - point[get(vim, source(halfedge(e, mesh), mesh))]).norm());
   double median_length = 0;
   internal::largest_and_percentile(lengths, 0.5, median_length);
   for(auto h : halfedges(mesh))
