@@ -143,6 +143,12 @@ void expect_measured_surface(const std::string& file, std::size_t rectangles)
   ASSERT_TRUE(r.result.has_value());
   EXPECT_GT(surface.number_of_bezier_elements(), rectangles); // more than one element per rectangle
   EXPECT_LT(r.error.relative_Hausdorff_distance, 0.02) << r.message;
+  // No patch folded (mean normal error above 1): fertility had 28 at a zero of the form before
+  // the fold corrections (internal/fold_corrections.h), the worst upside down.
+  const std::size_t folded = std::size_t(std::count_if(r.error.patches.begin(), r.error.patches.end(), [](const auto& p) {
+    return p.mean_normal_error > TSF::internal::folded_patch_normal_error;
+  }));
+  EXPECT_EQ(folded, 0u) << file << ": worst cell " << r.error.max_cell_normal_error;
   const bool noted = std::any_of(r.notes.begin(), r.notes.end(), [](const std::string& n) {
     return n.find("not analysis-suitable") != std::string::npos;
   });

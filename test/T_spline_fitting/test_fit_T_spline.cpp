@@ -2,7 +2,8 @@
 // torus of revolution converges and the honest measurement agrees with the analytic distance,
 // a control-point cap gives converged = false with the best surface kept, the adaptive fit
 // against the uniform tensor-product baseline on a bump, a flat band spanned by long triangles,
-// a coarse torus held by the distance corrections, and a real mesh through the conformal net.
+// a coarse torus held by the distance corrections, a folded patch made stiff, and a real mesh
+// through the conformal net.
 #include <CGAL/T_spline_fitting/conformal_net.h>
 #include <CGAL/T_spline_fitting/fit_T_spline.h>
 #include <CGAL/T_spline_fitting/mesh_checks.h>
@@ -208,6 +209,59 @@ TEST(FitTSpline, DistanceCorrectionsPullTheSurfaceToTheFacesOfACoarseMesh)
   EXPECT_GT(corrections, 0u);
   for(const TSF::Fitting_round& round : a.rounds)
     EXPECT_EQ(round.distance_corrections, 0u);
+}
+
+// A patch whose mean normal error is above 1 (folded) is recorded once; in the next fits the
+// element that holds the record gets the stiffer thin plate and bends less. On a bump, the
+// element under the peak keeps less than a hundredth of its bending energy. Folds that follow a
+// crumple of the mesh, and folds on more than 1% of the patches, are left alone.
+TEST(FitTSpline, AFoldedPatchGetsAStifferThinPlate)
+{
+  const Parameterized_mesh bump = tsf_test::bump(4, 4, 0.6, 2.05, 2.05, 0.3, 80, 80);
+  TSF::T_mesh mesh;
+  ASSERT_TRUE(mesh.initialize_uniform(bump.complex, bump.complex.ticks(0.125)).ok); // 32 x 32 elements
+  Surface surface(mesh);
+  const std::size_t n = surface.number_of_bezier_elements(), peak = surface.locate_element(0, 2.05, 2.05);
+  TSF::Fitting_error e;
+  e.patches.resize(n);
+  e.patches[peak].mean_normal_error = 1.5;
+  e.patches[(peak + 1) % n].mean_normal_error = 0.9; // turned, not folded
+  e.patches[(peak + 2) % n].mean_normal_error = 1.5;  // folded where the mesh is crumpled
+  e.patches[(peak + 2) % n].mean_facet_deviation = 0.8;
+
+  I::Fitting_samples samples = samples_of(bump);
+  I::Fitting_problem problem;
+  problem.fold_stiffness = 1e6;
+  I::Cell_statistics statistics;
+  auto bending = [&](std::size_t element) {
+    Eigen::MatrixXd points(Eigen::Index(surface.number_of_control_points()), 3);
+    for(std::size_t i = 0; i < surface.number_of_control_points(); ++i)
+      for(int k = 0; k < 3; ++k)
+        points(Eigen::Index(i), k) = surface.control_point_coordinates()[i][std::size_t(k)];
+    return I::thin_plate_energy(problem.system.bezier_points(element, points),
+                                I::thin_plate_row_weights(problem.element_size[element][0], problem.element_size[element][1]));
+  };
+  problem.set_mesh(surface, samples, statistics);
+  ASSERT_TRUE(I::fit_control_points(surface, problem, I::Global_fit_options()).ok);
+  const double soft = bending(peak);
+
+  EXPECT_EQ(I::add_fold_corrections(surface, e, problem.stiffness, samples.folds), 1u);
+  ASSERT_EQ(samples.folds.size(), 1u);
+  EXPECT_EQ(surface.locate_element(samples.folds[0].patch, samples.folds[0].u, samples.folds[0].v), peak);
+  problem.set_mesh(surface, samples, statistics);
+  for(std::size_t i = 0; i < n; ++i)
+    EXPECT_EQ(problem.stiffness[i], i == peak ? 1e6 : 1.0) << i;
+  EXPECT_EQ(I::add_fold_corrections(surface, e, problem.stiffness, samples.folds), 0u); // already stiff
+  TSF::Fitting_error everywhere = e; // not isolated folds: left alone
+  for(std::size_t i = 0; i < n; i += 16)
+    everywhere.patches[i].mean_normal_error = 1.5;
+  std::vector<TSF::Chart_point> none;
+  EXPECT_EQ(I::add_fold_corrections(surface, everywhere, std::vector<double>(n, 1.0), none), 0u);
+  ASSERT_TRUE(I::fit_control_points(surface, problem, I::Global_fit_options()).ok);
+  const double stiff = bending(peak);
+  std::cout << "bending energy of the element under the peak: " << soft << " soft, " << stiff << " stiff\n";
+  EXPECT_GT(soft, 0);
+  EXPECT_LT(stiff, 0.01 * soft);
 }
 
 // A cap far too small for the tolerance: not converged, the best measured surface kept, a message.

@@ -62,6 +62,7 @@ struct Fitting_round
   std::size_t reweightings = 0;    ///< IRLS solves of the global step
   std::size_t refined_cells = 0;   ///< cells marked for refinement after this round
   std::size_t distance_corrections = 0; ///< position samples added from the honest measurement (internal/distance_corrections.h)
+  std::size_t fold_corrections = 0;     ///< folded patches made stiff after the honest measurement (internal/fold_corrections.h)
   double fit_seconds = 0, error_seconds = 0, refine_seconds = 0;
 };
 
@@ -204,6 +205,7 @@ inline internal::Json to_json(const Fitting_report& r)
     one["max_cell_normal_error"] = x.normal_error;
     one["refined_cells"] = x.refined_cells;
     one["distance_corrections"] = x.distance_corrections;
+    one["fold_corrections"] = x.fold_corrections;
     one["fit_s"] = x.fit_seconds;
     one["error_s"] = x.error_seconds;
     one["refine_s"] = x.refine_seconds;

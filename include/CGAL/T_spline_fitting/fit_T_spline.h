@@ -23,6 +23,7 @@
 #include <CGAL/T_spline_fitting/internal/distance_corrections.h>
 #include <CGAL/T_spline_fitting/internal/ease_chart_at_zeros.h>
 #include <CGAL/T_spline_fitting/internal/fit_control_points.h>
+#include <CGAL/T_spline_fitting/internal/fold_corrections.h>
 #include <CGAL/T_spline_fitting/internal/initial_T_mesh.h>
 #include <CGAL/T_spline_fitting/internal/predicted_T_mesh.h>
 #include <CGAL/T_spline_fitting/internal/refinement_marking.h>
@@ -144,6 +145,14 @@ namespace T_spline_fitting {
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{1}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{fold_stiffness}
+///     \cgalParamDescription{expert: after every honest measurement, the element of every patch whose mean normal error
+///                           is above 1 (folded, or standing across the mesh) where the mesh is not crumpled itself
+///                           gets its thin-plate weight multiplied by this factor in the next fits, unless more than
+///                           1% of the patches are folded (internal/fold_corrections.h); 1 switches it off}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{1e6}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{refinement_fraction}
 ///     \cgalParamDescription{expert: the share of the elements above the target refined per round (worst first)}
 ///     \cgalParamType{`double` in (0, 1]}
@@ -260,6 +269,7 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
     return fail(c.message);
   surface = Surface(tmesh);
   internal::Fitting_problem problem;
+  problem.fold_stiffness = choose_parameter(get_parameter(np, internal_np::fold_stiffness), 1e6);
   internal::Cell_statistics statistics;
   if(predict)
   {
@@ -372,6 +382,9 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
         corrections =
             internal::add_distance_corrections(surface, e, marking.distance_target, correction_weight, border, samples);
       round.distance_corrections = corrections;
+      if(problem.fold_stiffness != 1.0)
+        round.fold_corrections = internal::add_fold_corrections(surface, e, problem.stiffness, samples.folds);
+      corrections += round.fold_corrections;
     }
     const double position_score = round.position_error / position_tolerance;
     const double normal_score = round.normal_error / normal_tolerance;
@@ -421,7 +434,7 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
     }
     if(marked.empty())
     {
-      // Nothing to refine, but new distance corrections: fit again on the same T-mesh.
+      // Nothing to refine, but new distance or fold corrections: fit again on the same T-mesh.
       result.rounds.push_back(round);
       continue;
     }

@@ -16,6 +16,7 @@
 #include <CGAL/T_spline_fitting/T_spline_surface.h>
 #include <CGAL/T_spline_fitting/internal/Element_samples.h>
 #include <CGAL/T_spline_fitting/internal/Fitting_samples.h>
+#include <CGAL/T_spline_fitting/internal/fold_corrections.h>
 #include <CGAL/T_spline_fitting/internal/Normal_equations.h>
 #include <CGAL/T_spline_fitting/internal/Sparse_SPD_solver.h>
 
@@ -121,6 +122,8 @@ struct Fitting_problem
   Element_bins positions, tangents;
   std::vector<Cell_statistics::Value> element_statistics; ///< of the element's cell
   std::vector<std::array<double, 2>> element_size; ///< flat hx, hy per element
+  double fold_stiffness = 1;             ///< the thin-plate factor of an element holding a fold point
+  std::vector<double> stiffness;         ///< per element: fold_stiffness or 1 (fold_corrections.h)
   Normal_equations system;
   Sparse_SPD_solver solver;
 
@@ -149,6 +152,7 @@ struct Fitting_problem
       element_statistics[e] = statistics.at(mesh, el.cell);
       element_size[e] = {{double(el.box.x1 - el.box.x0) * surface.unit(), double(el.box.y1 - el.box.y0) * surface.unit()}};
     }
+    stiffness = element_stiffness(surface, s.folds, fold_stiffness);
     system.set_mesh(surface);
     solver.analyze(system.matrix());
   }

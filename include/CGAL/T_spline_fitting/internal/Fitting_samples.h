@@ -66,6 +66,7 @@ struct Fitting_samples
 {
   std::vector<Position_sample> positions;
   std::vector<Tangent_sample> tangents;
+  std::vector<Chart_point> folds; ///< centres of folded patches (fold_corrections.h)
   double bbox_diagonal = 0, area = 0;
   std::size_t faces = 0;
   std::size_t unframed_faces = 0;   ///< not expressible in one chart

@@ -137,11 +137,12 @@ public:
   }
 
 private:
-  // mu / sigma^2 with mu = (c d)^4, d^2 the mean vertex area, times the element's row weights.
+  // mu / sigma^2 with mu = (c d)^4, d^2 the mean vertex area, times the element's row weights
+  // and its stiffness (larger where the surface folded, fold_corrections.h).
   std::array<double, 3> thin_plate_weights(std::size_t e) const
   {
     const Cell_statistics::Value& v = p_.element_statistics[e];
-    const double mu = c4_ * v.spacing2 * v.spacing2 / v.scale2;
+    const double mu = c4_ * v.spacing2 * v.spacing2 / v.scale2 * p_.stiffness[e];
     std::array<double, 3> w = thin_plate_row_weights(p_.element_size[e][0], p_.element_size[e][1]);
     for(double& x : w)
       x *= mu;
