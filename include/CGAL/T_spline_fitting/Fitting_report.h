@@ -138,7 +138,7 @@ inline internal::Json to_json(const Fitting_report& r)
     {
       Json one = Json::object();
       one["point"] = Json::array_of(kink.point);
-      one["turn_degrees"] = kink.turn * 180 / 3.14159265358979323846;
+      one["turn_degrees"] = kink.turn_degrees();
       one["length"] = kink.length;
       sharpest.push_back(one);
     }

@@ -199,7 +199,7 @@ inline std::string boundary_kink_explanation(const Mesh_faceting& faceting, cons
     std::ostringstream out;
     out.precision(3);
     out << "; there the mesh's boundary turns back at a kink at (" << k.point[0] << ", " << k.point[1] << ", "
-        << k.point[2] << "), by " << k.turn * 180 / 3.14159265358979323846
+        << k.point[2] << "), by " << k.turn_degrees()
         << " degrees over an edge shorter than half the median edge (the mesh has " << faceting.boundary_kinks
         << " such kink" << (faceting.boundary_kinks == 1 ? "" : "s") << "): the surface's edge is a smooth curve "
         << "through the boundary and follows such a hook only with cells smaller than the faces; smooth the boundary "

@@ -84,6 +84,7 @@ struct Mesh_faceting
     std::array<double, 3> point{{0, 0, 0}};
     double turn = 0;   ///< radians, pi when the border doubles back
     double length = 0; ///< the longer of its two border edges, relative to the bounding-box diagonal
+    double turn_degrees() const { return turn * 180 / 3.14159265358979323846; }
   };
   static constexpr double kink_turn = 1.5707963267948966;
   static constexpr double kink_edge_share = 0.5;
@@ -92,6 +93,15 @@ struct Mesh_faceting
 };
 
 namespace internal {
+
+// Sorts `items` by `key`, largest first, and keeps the first ten (the report's lists).
+template <typename Item, typename Key>
+void keep_ten_largest(std::vector<Item>& items, const Key& key)
+{
+  std::sort(items.begin(), items.end(), [&key](const Item& a, const Item& b) { return key(a) > key(b); });
+  if(items.size() > 10)
+    items.resize(10);
+}
 
 // The largest value of `values` (0 if empty), and its `share` percentile in `percentile`.
 inline double largest_and_percentile(std::vector<double>& values, double share, double& percentile)
@@ -246,10 +256,7 @@ Mesh_faceting mesh_faceting(const TriangleMesh& mesh, const NamedParameters& np 
     result.sharpest_boundary_kinks.push_back(
         Mesh_faceting::Boundary_kink{{{v[0], v[1], v[2]}}, turn, (std::max)(in, out) / diagonal});
   }
-  std::sort(result.sharpest_boundary_kinks.begin(), result.sharpest_boundary_kinks.end(),
-            [](const Mesh_faceting::Boundary_kink& a, const Mesh_faceting::Boundary_kink& b) { return a.turn > b.turn; });
-  if(result.sharpest_boundary_kinks.size() > 10)
-    result.sharpest_boundary_kinks.resize(10);
+  internal::keep_ten_largest(result.sharpest_boundary_kinks, [](const Mesh_faceting::Boundary_kink& k) { return k.turn; });
 
   for(auto v : vertices(mesh))
     if(auto spike = diagonal > 0 ? internal::spike_at(v, mesh, vpm, diagonal) : std::nullopt)
@@ -257,10 +264,7 @@ Mesh_faceting mesh_faceting(const TriangleMesh& mesh, const NamedParameters& np 
       ++result.spikes;
       result.highest_spikes.push_back(*spike);
     }
-  std::sort(result.highest_spikes.begin(), result.highest_spikes.end(),
-            [](const Mesh_faceting::Spike& a, const Mesh_faceting::Spike& b) { return a.height > b.height; });
-  if(result.highest_spikes.size() > 10)
-    result.highest_spikes.resize(10);
+  internal::keep_ten_largest(result.highest_spikes, [](const Mesh_faceting::Spike& s) { return s.height; });
   return result;
 }
 
