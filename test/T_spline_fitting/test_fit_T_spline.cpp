@@ -264,6 +264,36 @@ TEST(FitTSpline, AFoldedPatchGetsAStifferThinPlate)
   EXPECT_LT(stiff, 0.01 * soft);
 }
 
+// An element is refined for its position error down to half a vertex spacing, for its normal
+// error only while it is at least 6 spacings across and that error is systematic (its bias at
+// least half of it): below, refining crumples and creases costs control points and does not
+// lower the normal error.
+TEST(FitTSpline, NormalErrorsRefineOnlyElementsOfSixSpacingsOrMore)
+{
+  TSF::Rectangle_complex complex;
+  complex.add_rectangle(1 << 20, 1 << 20);
+  ASSERT_TRUE(complex.finalize().ok);
+  TSF::T_mesh mesh;
+  ASSERT_TRUE(mesh.initialize_uniform(complex, 1 << 18).ok); // 4 x 4 elements
+  ASSERT_EQ(mesh.number_of_elements(), 16u);
+  I::Marking_options options;
+  options.distance_target = 1;
+  options.normal_target = 0.1;
+  std::vector<I::Element_error> errors(16);
+  std::vector<double> resolution(16, 10.0);
+  errors[0] = I::Element_error{0, 0.3, 0.3};  // systematic, 10 spacings: refined
+  errors[1] = I::Element_error{0, 0.3, 0.3};  // systematic, 4 spacings: not refined for normals
+  resolution[1] = 4;
+  errors[2] = I::Element_error{0, 0.3, 0.05}; // scatter, not bias: not refined
+  errors[3] = I::Element_error{2, 0, 0};      // position, 1 spacing: refined
+  resolution[3] = 1;
+  errors[4] = I::Element_error{2, 0, 0};      // position, below half a spacing: not refined
+  resolution[4] = 0.4;
+  std::vector<std::size_t> marked = I::elements_to_refine(mesh, errors, resolution, options);
+  std::sort(marked.begin(), marked.end());
+  EXPECT_EQ(marked, (std::vector<std::size_t>{0, 3}));
+}
+
 // A cap far too small for the tolerance: not converged, the best measured surface kept, a message.
 TEST(FitTSpline, ControlPointCapGivesTheBestSurfaceAndAMessage)
 {

@@ -13,9 +13,12 @@
 // and that part does not go down with refinement. What refinement removes is the systematic
 // part, the length of the mean of n_mesh - n_S, which the scatter hardly moves (it averages out).
 // So an element is refined for its normal error only when that bias is at least `bias_share` of
-// its mean error and the element is at least `normal_resolution` vertex spacings across (below
-// that, a few faces make any mean look systematic); and for its position error while it is at
-// least `position_resolution` spacings across. Without this the loop refines facet noise forever.
+// its mean error and the element is at least `normal_resolution` vertex spacings across; and for
+// its position error while it is at least `position_resolution` spacings across. Without this the
+// loop refines facet noise forever. The normal floor is 6 spacings, not 1.5: below that a few dozen
+// faces make any mean look systematic, and refining there for the normals cost a quarter of the
+// control points at 0.2% while the worst cells got worse as often as better (design notes,
+// "Refining for the normals stops at 6 vertex spacings").
 
 #ifndef CGAL_T_SPLINE_FITTING_INTERNAL_REFINEMENT_MARKING_H
 #define CGAL_T_SPLINE_FITTING_INTERNAL_REFINEMENT_MARKING_H
@@ -46,7 +49,7 @@ struct Marking_options
   double normal_target = 0;        ///< |n - n'|
   double fraction = 1;             ///< of the candidates, worst first
   double position_resolution = 0.5; ///< smallest element refined for position, in vertex spacings
-  double normal_resolution = 1.5;   ///< smallest element refined for normals, in vertex spacings
+  double normal_resolution = 6;     ///< smallest element refined for normals, in vertex spacings
   double bias_share = 0.5;          ///< normal bias / normal error needed to refine for normals
 };
 
