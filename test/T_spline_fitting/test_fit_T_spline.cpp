@@ -2,8 +2,8 @@
 // torus of revolution converges and the honest measurement agrees with the analytic distance,
 // a control-point cap gives converged = false with the best surface kept, the adaptive fit
 // against the uniform tensor-product baseline on a bump, a flat band spanned by long triangles,
-// a coarse torus held by the distance corrections, a folded patch made stiff, and a real mesh
-// through the conformal net.
+// a coarse torus held by the distance corrections, a folded patch made stiff, which elements
+// the normal and position errors refine, and a real mesh through the conformal net.
 #include <CGAL/T_spline_fitting/conformal_net.h>
 #include <CGAL/T_spline_fitting/fit_T_spline.h>
 #include <CGAL/T_spline_fitting/mesh_checks.h>
