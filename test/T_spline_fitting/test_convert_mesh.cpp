@@ -1,6 +1,6 @@
 // The whole conversion through the library call fit_T_spline(): the topologies it refuses (with
 // the reason), the stages a visitor sees, thinning for the parameterization with the fit and the
-// measurement on the full input, and how a missed tolerance is explained.
+// measurement on the full input, a kinked disk rim, and how a missed tolerance is explained.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/T_spline_fitting.h>
@@ -175,6 +175,27 @@ TEST(ConvertMesh, GenusThreeGetsAMeasuredSurface) { expect_measured_surface("3ho
 TEST(ConvertMesh, GenusFourGetsAMeasuredSurface)
 {
   expect_measured_surface("fertility.off", 36);
+}
+
+// face_scan's rim turns back at 48 kinks. Its boundary vertices hold the surface's edge only at
+// them, and between them the edge looped out beyond the mesh (2.1% surface to mesh at 0.2% from
+// a coarser first T-mesh); grid points there are corrected towards the border too. The kinks
+// themselves still keep the mesh side at 0.70%.
+TEST(ConvertMesh, AKinkedRimKeepsTheSurfaceCloseToTheMesh)
+{
+  const std::string path = tsf_test::find_mesh("face_scan.off");
+  if(path.empty())
+    GTEST_SKIP() << "face_scan.off (shared development meshes) not found";
+  Mesh m;
+  ASSERT_TRUE(TSF::read_and_check_mesh(path, m).is_valid());
+  TSF::T_spline_surface<K> surface;
+  const TSF::Fitting_report r = TSF::fit_T_spline(m, surface, TSF::parameters::position_tolerance(0.002));
+  ASSERT_TRUE(r.result.has_value()) << r.message;
+  std::cout << "face_scan at 0.2%: " << surface.number_of_control_points() << " control points, "
+            << r.error.relative_max_distance_mesh_to_surface << " mesh to surface, "
+            << r.error.relative_max_distance_surface_to_mesh << " surface to mesh\n";
+  EXPECT_LE(r.error.relative_max_distance_surface_to_mesh, 0.002);
+  EXPECT_LT(r.error.relative_max_distance_mesh_to_surface, 0.01);
 }
 
 // A missed normal tolerance is explained by the worst cell: where it is, its size on the surface

@@ -2,8 +2,9 @@
 // torus of revolution converges and the honest measurement agrees with the analytic distance,
 // a control-point cap gives converged = false with the best surface kept, the adaptive fit
 // against the uniform tensor-product baseline on a bump, a flat band spanned by long triangles,
-// a coarse torus held by the distance corrections, a folded patch made stiff, which elements
-// the normal and position errors refine, and a real mesh through the conformal net.
+// a coarse torus held by the distance corrections (at the mesh's boundary on the surface side
+// only), a folded patch made stiff, which elements the normal and position errors refine, and a
+// real mesh through the conformal net.
 #include <CGAL/T_spline_fitting/conformal_net.h>
 #include <CGAL/T_spline_fitting/fit_T_spline.h>
 #include <CGAL/T_spline_fitting/mesh_checks.h>
@@ -209,6 +210,58 @@ TEST(FitTSpline, DistanceCorrectionsPullTheSurfaceToTheFacesOfACoarseMesh)
   EXPECT_GT(corrections, 0u);
   for(const TSF::Fitting_round& round : a.rounds)
     EXPECT_EQ(round.distance_corrections, 0u);
+}
+
+// Where the measurement finds the surface far, each patch gets its farthest mesh sample and its
+// farthest grid point as corrections. At the mesh's boundary only the grid point is added (its
+// target, the closest point of a border face, pulls back an edge that loops out beyond the mesh);
+// a border vertex or edge midpoint is a fitting sample already.
+TEST(FitTSpline, AtTheMeshBoundaryOnlyTheSurfaceSideIsCorrected)
+{
+  const Parameterized_mesh bump = tsf_test::bump(4, 4, 0.6, 2.05, 2.05, 0.3, 8, 8);
+  TSF::T_mesh mesh;
+  ASSERT_TRUE(mesh.initialize_uniform(bump.complex, bump.complex.ticks(1.0)).ok); // 4 x 4 elements
+  const Surface surface(mesh);
+  const double far = 1.0, threshold = 0.5;
+  TSF::Fitting_error e;
+  e.patches.resize(surface.number_of_bezier_elements());
+  auto make_far = [&](std::size_t patch, std::size_t vertex, std::size_t face) {
+    TSF::Fitting_error::Patch_error& pe = e.patches[patch];
+    pe.mesh_samples = 3;
+    pe.max_distance_mesh_to_surface = pe.max_distance_surface_to_mesh = pe.max_distance = far;
+    pe.farthest_mesh_sample.kind = TSF::Fitting_error::VERTEX;
+    pe.farthest_mesh_sample.index = vertex;
+    pe.farthest_mesh_sample.u = 0.25;
+    pe.farthest_mesh_sample.v = 0.5;
+    pe.farthest_mesh_sample.point = {{1., 2., 3.}};
+    pe.farthest_surface_sample.face = face;
+    pe.farthest_surface_sample.u = 0.75;
+    pe.farthest_surface_sample.v = 1.0;
+    pe.farthest_surface_sample.closest_point = {{4., 5., 6.}};
+  };
+  make_far(0, 0, 0); // vertex 0 and face 0 on the boundary
+  make_far(5, 1, 1); // inside
+  I::Mesh_border_flags border;
+  border.vertex = {1, 0};
+  border.face = {1, 0};
+  I::Fitting_samples samples;
+  EXPECT_EQ(I::add_distance_corrections(surface, e, threshold, 2.0, border, samples), 3u);
+  ASSERT_EQ(samples.positions.size(), 3u);
+  // Patch 0: only its grid point, at its parameter, aimed at its closest mesh point.
+  const TSF::T_mesh::Box& b = mesh.elements()[0].box;
+  const I::Position_sample& s = samples.positions[0];
+  EXPECT_DOUBLE_EQ(s.u, (double(b.x0) + 0.75 * double(b.x1 - b.x0)) * surface.unit());
+  EXPECT_DOUBLE_EQ(s.v, double(b.y1) * surface.unit());
+  EXPECT_EQ(s.point, Eigen::Vector3d(4, 5, 6));
+  EXPECT_EQ(s.weight, 2.0);
+  EXPECT_FALSE(s.vertex);
+  // Patch 5: both.
+  EXPECT_EQ(samples.positions[1].point, Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(samples.positions[2].point, Eigen::Vector3d(4, 5, 6));
+  // Nothing where the surface is within the threshold.
+  e.patches[0].max_distance_mesh_to_surface = e.patches[0].max_distance_surface_to_mesh = threshold;
+  e.patches[5] = e.patches[0];
+  EXPECT_EQ(I::add_distance_corrections(surface, e, threshold, 2.0, border, samples), 0u);
 }
 
 // A patch whose mean normal error is above 1 (folded) is recorded once; in the next fits the

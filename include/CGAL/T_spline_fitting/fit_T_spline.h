@@ -274,6 +274,10 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
   if(predict)
   {
     // One fit on the coarse mesh tells how large the cells may be (internal/predicted_T_mesh.h).
+    // Where a seam's shift is incommensurate with the base grid (genus >= 2 layouts), that grid
+    // cannot be closed to analysis-suitability and the fit starts from the initial T-mesh:
+    // refining the coarse mesh to the targets instead cost 50% to 75% more control points (design
+    // notes, "The predicted first T-mesh").
     problem.set_mesh(surface, samples, statistics);
     const internal::Global_fit_report g = internal::fit_control_points(surface, problem, global);
     if(g.ok)
@@ -290,7 +294,7 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
 
   // The best honestly measured surface (see `score` below).
   std::optional<Surface> best;
-  double best_score = 0;
+  double best_score = 0, best_other = 0;
   bool best_meets_position = false;
   auto measure = [&](Fitting_round& round) {
     const auto t = std::chrono::steady_clock::now();
@@ -302,14 +306,22 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
     // A surface within the position tolerance beats one that is not: the distance is what the
     // user asked for first, and the normal error is often held by defects of the mesh (rocker_arm
     // at 0.2% kept 0.318% / normal 0.60 over 0.176% / 1.09). Then the product of the factors by
-    // which each tolerance is missed: when one of them is stuck, the other still decides.
+    // which each tolerance is missed: when one of them is stuck, the other still decides. Scores
+    // within 1% of each other are held by the same places; then the smaller distance in the
+    // other direction decides (face_scan at 0.2%: its rim holds 0.70% mesh to surface while
+    // the surface side falls from 0.37% to 0.17%).
     const bool meets_position = e.relative_Hausdorff_distance <= position_tolerance;
     const double score = std::max(1.0, e.relative_Hausdorff_distance / position_tolerance) *
                          std::max(1.0, e.max_cell_normal_error / normal_tolerance);
-    if(!best || (meets_position && !best_meets_position) || (meets_position == best_meets_position && score < best_score))
+    const double other =
+        std::min(e.relative_max_distance_mesh_to_surface, e.relative_max_distance_surface_to_mesh);
+    const bool better =
+        score < 0.99 * best_score || (score <= 1.01 * best_score && other < best_other);
+    if(!best || (meets_position && !best_meets_position) || (meets_position == best_meets_position && better))
     {
       best = surface;
       best_score = score;
+      best_other = other;
       best_meets_position = meets_position;
       result.error = e;
     }

@@ -12,9 +12,13 @@
 // fit for exactly the distance that was measured, and the samples stay for the later rounds, so a
 // place that stays far gets more of them.
 //
-// Nothing is added at the mesh's boundary: the boundary vertices and edge midpoints are fitting
-// samples already, and corrections there fold the thin cells along the surface's edge (face_scan
-// at 0.2%: 15 cells with a mean normal error above 1, none without).
+// At the mesh's boundary only the surface side is corrected. A farthest mesh sample on the
+// boundary is a boundary vertex or edge midpoint, a fitting sample already, and a second sample
+// there folds the thin cells along the surface's edge (face_scan at 0.2%: 15 cells with a mean
+// normal error above 1, none without). But the boundary samples do not hold the surface's edge
+// between them: where the border kinks, the edge can loop out beyond the mesh (face_scan: 2.1%
+// surface to mesh), and a grid point there with its closest point on the border as target pulls
+// the loop back (0.18%) without folding anything.
 
 #ifndef CGAL_T_SPLINE_FITTING_INTERNAL_DISTANCE_CORRECTIONS_H
 #define CGAL_T_SPLINE_FITTING_INTERNAL_DISTANCE_CORRECTIONS_H
@@ -47,7 +51,6 @@ struct Mesh_border_flags
                                      : s.kind == Fitting_error::EDGE_MIDPOINT ? edge : face;
     return s.index < flags.size() && flags[s.index] != 0;
   }
-  bool has_face(std::size_t f) const { return f < face.size() && face[f] != 0; }
 };
 
 template <typename TriangleMesh, typename VertexIndexMap, typename FaceIndexMap>
@@ -98,7 +101,7 @@ std::size_t add_distance_corrections(const T_spline_surface<GeomTraits>& surface
     const Fitting_error::Surface_sample& s = pe.farthest_surface_sample;
     if(pe.mesh_samples > 0 && pe.max_distance_mesh_to_surface > threshold && !border.has(m))
       add(i, m.u, m.v, m.point);
-    if(pe.max_distance_surface_to_mesh > threshold && !border.has_face(s.face))
+    if(pe.max_distance_surface_to_mesh > threshold)
       add(i, s.u, s.v, s.closest_point);
   }
   return added;
