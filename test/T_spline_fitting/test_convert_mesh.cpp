@@ -180,7 +180,7 @@ TEST(ConvertMesh, GenusFourGetsAMeasuredSurface)
 // face_scan's rim turns back at 48 kinks. Its boundary vertices hold the surface's edge only at
 // them, and between them the edge looped out beyond the mesh (2.1% surface to mesh at 0.2% from
 // a coarser first T-mesh); grid points there are corrected towards the border too. The kinks
-// themselves still keep the mesh side at 0.70%.
+// themselves still keep the mesh side at 0.51% (0.70% before border vertices got a weight floor).
 TEST(ConvertMesh, AKinkedRimKeepsTheSurfaceCloseToTheMesh)
 {
   const std::string path = tsf_test::find_mesh("face_scan.off");

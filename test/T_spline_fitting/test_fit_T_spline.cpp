@@ -3,8 +3,8 @@
 // a control-point cap gives converged = false with the best surface kept, the adaptive fit
 // against the uniform tensor-product baseline on a bump, a flat band spanned by long triangles,
 // a coarse torus held by the distance corrections (at the mesh's boundary on the surface side
-// only), a folded patch made stiff, which elements the normal and position errors refine, and a
-// real mesh through the conformal net.
+// only), the weight floor of border vertices, a folded patch made stiff, which elements the
+// normal and position errors refine, and a real mesh through the conformal net.
 #include <CGAL/T_spline_fitting/conformal_net.h>
 #include <CGAL/T_spline_fitting/fit_T_spline.h>
 #include <CGAL/T_spline_fitting/mesh_checks.h>
@@ -262,6 +262,36 @@ TEST(FitTSpline, AtTheMeshBoundaryOnlyTheSurfaceSideIsCorrected)
   e.patches[0].max_distance_mesh_to_surface = e.patches[0].max_distance_surface_to_mesh = threshold;
   e.patches[5] = e.patches[0];
   EXPECT_EQ(I::add_distance_corrections(surface, e, threshold, 2.0, border, samples), 0u);
+}
+
+// A vertex sample weighs a third of its faces' area; a border vertex, with faces on one side only,
+// at least half a vertex of mean area, so that a sliver or the tip of an ear on a ragged rim
+// still holds the surface's edge. On a grid with alternating diagonals the border vertices with
+// one or two triangles are lifted to the floor; those with three or four and the inner ones keep
+// their area.
+TEST(FitTSpline, BorderVerticesWeighAtLeastHalfAVertexOfMeanArea)
+{
+  const Parameterized_mesh grid = tsf_test::bump(4, 4, 0.0, 2, 2, 1, 8, 8); // flat: 9 x 9 vertices
+  const I::Fitting_samples samples = samples_of(grid);
+  const double mean = samples.area / double(num_vertices(grid.mesh));
+  EXPECT_NEAR(samples.area, 16, 1e-12);
+  std::vector<double> area(num_vertices(grid.mesh), 0);
+  for(auto f : faces(grid.mesh))
+    for(auto v : CGAL::vertices_around_face(halfedge(f, grid.mesh), grid.mesh))
+      area[std::size_t(v)] += 0.125 / 3; // every triangle has area 1/8
+  std::size_t v = 0, lifted = 0;
+  for(const I::Position_sample& p : samples.positions)
+  {
+    if(!p.vertex)
+      continue;
+    const bool border = bool(CGAL::is_border(Fit_mesh::Vertex_index(Fit_mesh::size_type(v)), grid.mesh));
+    EXPECT_EQ(p.on_border, border) << v;
+    EXPECT_NEAR(p.weight, border ? std::max(area[v], 0.5 * mean) : area[v], 1e-12) << v;
+    lifted += border && area[v] < 0.5 * mean ? 1 : 0;
+    ++v;
+  }
+  EXPECT_EQ(v, 81u);
+  EXPECT_EQ(lifted, 20u); // 4 corners and 16 border vertices with two triangles
 }
 
 // A patch whose mean normal error is above 1 (folded) is recorded once; in the next fits the

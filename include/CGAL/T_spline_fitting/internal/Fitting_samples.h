@@ -3,7 +3,8 @@
 //
 // The data a fit matches, read once from the mesh and its chart points into flat arrays:
 // - position samples: every vertex at its chart point, weighted by its area (a third of the areas
-//   of its faces), so that the sum approximates the L2 distance over the surface;
+//   of its faces), so that the sum approximates the L2 distance over the surface; a border vertex
+//   weighs at least half a vertex of mean area;
 // - tangent samples: every face at its flat centroid, with the 3D centroid, the face's area, the
 //   unit normal of the mesh's normal field there (vertex_normals.h) and the Jacobian of the chart
 //   triangle (3D edges against flat edges: the derivative targets X_u, X_v; translations between
@@ -233,6 +234,11 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
   }
 
   s.positions.reserve(nv);
+  // A border vertex has faces on one side only, so a regular one weighs about half a vertex of
+  // mean area, and the tip of an ear or sliver on a ragged rim much less: there the thin plate
+  // held the surface's edge instead (face_scan at 0.2%: 0.70% from its mesh, worst cell 0.74;
+  // with this floor 0.51%, 0.29 and a third fewer control points).
+  const double border_weight = 0.5 * s.area / double(std::max<std::size_t>(1, nv));
   for(std::size_t v = 0; v < nv; ++v)
   {
     const Chart_point& c = chart[v];
@@ -244,8 +250,8 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
     p.u = std::min(std::max(c.u, 0.0), w);
     p.v = std::min(std::max(c.v, 0.0), h);
     p.point = points[v];
-    p.weight = vertex_area[v];
     p.on_border = border[v] != 0;
+    p.weight = p.on_border ? std::max(vertex_area[v], border_weight) : vertex_area[v];
     s.positions.push_back(p);
   }
 
