@@ -294,7 +294,7 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
 
   // The best honestly measured surface (see `score` below).
   std::optional<Surface> best;
-  double best_score = 0, best_other = 0;
+  double best_score = 0;
   bool best_meets_position = false;
   auto measure = [&](Fitting_round& round) {
     const auto t = std::chrono::steady_clock::now();
@@ -313,15 +313,15 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
     const bool meets_position = e.relative_Hausdorff_distance <= position_tolerance;
     const double score = std::max(1.0, e.relative_Hausdorff_distance / position_tolerance) *
                          std::max(1.0, e.max_cell_normal_error / normal_tolerance);
-    const double other =
-        std::min(e.relative_max_distance_mesh_to_surface, e.relative_max_distance_surface_to_mesh);
+    auto other = [](const Fitting_error& x) {
+      return std::min(x.relative_max_distance_mesh_to_surface, x.relative_max_distance_surface_to_mesh);
+    };
     const bool better =
-        score < 0.99 * best_score || (score <= 1.01 * best_score && other < best_other);
+        score < 0.99 * best_score || (score <= 1.01 * best_score && other(e) < other(result.error));
     if(!best || (meets_position && !best_meets_position) || (meets_position == best_meets_position && better))
     {
       best = surface;
       best_score = score;
-      best_other = other;
       best_meets_position = meets_position;
       result.error = e;
     }
