@@ -17,6 +17,7 @@
 #include <CGAL/T_spline_fitting/Check_result.h>
 #include <CGAL/T_spline_fitting/T_mesh.h>
 #include <CGAL/T_spline_fitting/internal/cubic_bspline.h>
+#include <CGAL/T_spline_fitting/internal/for_each_index.h>
 
 #include <CGAL/assertions.h>
 #include <CGAL/number_utils.h>
@@ -82,7 +83,10 @@ public:
   explicit T_spline_surface(const T_mesh& mesh) : mesh_(mesh)
   {
     control_points_.assign(mesh_.number_of_control_points(), Coordinates{{0, 0, 0}});
-    compute_all_bezier_points();
+    // All Bezier points are at the origin too: no extraction to compute.
+    std::array<Coordinates, 16> origin;
+    origin.fill(Coordinates{{0, 0, 0}});
+    bezier_points_.assign(mesh_.number_of_elements(), origin);
   }
 
   const T_mesh& mesh() const { return mesh_; }
@@ -424,9 +428,8 @@ private:
   void compute_all_bezier_points()
   {
     bezier_points_.assign(mesh_.number_of_elements(), std::array<Coordinates, 16>());
-    for(std::size_t e = 0; e < mesh_.number_of_elements(); ++e)
-      compute_bezier_points(e);
-    element_of_cp_begin_.clear();
+    internal::for_each_index<CGAL::Parallel_if_available_tag>(mesh_.number_of_elements(),
+                                                              [&](std::size_t e) { compute_bezier_points(e); });
   }
 
   // Elements on which a control point does not vanish (built on first use).

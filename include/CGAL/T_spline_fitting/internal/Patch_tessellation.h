@@ -1,11 +1,9 @@
 // Copyright (c) 2026 CGAL T_spline_fitting contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// A k x k grid of points on every face of a Bezier_patch_complex (sides included) and the two
-// triangles of every grid cell, each corner knowing its (patch, u, v). The grid points are the
-// surface-to-mesh samples of the error measurement, and the triangles seed its foot points.
-// Triangles are implicit (computed from their index), so a tessellation of 10^4 patches costs
-// only its points.
+// A k x k grid of points on every face of a Bezier_patch_complex (sides included), each knowing
+// its (patch, u, v). The grid points are the surface-to-mesh samples of the error measurement,
+// and triangles over them seed its foot points (Surface_foot_point_locator.h).
 
 #ifndef CGAL_T_SPLINE_FITTING_INTERNAL_PATCH_TESSELLATION_H
 #define CGAL_T_SPLINE_FITTING_INTERNAL_PATCH_TESSELLATION_H
@@ -16,7 +14,6 @@
 
 #include <Eigen/Core>
 
-#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -61,7 +58,6 @@ public:
   std::size_t points_per_side() const { return k_; }
   std::size_t number_of_patches() const { return k_ == 0 ? 0 : points_.size() / (k_ * k_); }
   std::size_t number_of_points() const { return points_.size(); }
-  std::size_t number_of_triangles() const { return 2 * number_of_patches() * (k_ - 1) * (k_ - 1); }
 
   const Eigen::Vector3d& point(std::size_t p) const { return points_[p]; }
   /// The unit normal of the surface at a grid point; false where the patch is degenerate.
@@ -77,28 +73,11 @@ public:
     return Patch_parameter{p / kk, grid(r % k_), grid(r / k_)};
   }
 
-  /// The first of the two triangles of the grid cell [u_i, u_i+1] x [v_j, v_j+1] of patch f;
-  /// its first corner is the grid point (i, j).
-  std::size_t cell_triangle(std::size_t f, std::size_t i, std::size_t j) const
-  {
-    return 2 * ((f * (k_ - 1) + j) * (k_ - 1) + i);
-  }
-
-  /// The grid points at the corners of triangle t, counter-clockwise in (u, v).
-  std::array<std::size_t, 3> triangle(std::size_t t) const
-  {
-    const std::size_t cells = (k_ - 1) * (k_ - 1), cell = (t / 2) % cells, f = (t / 2) / cells;
-    const std::size_t i = cell % (k_ - 1), j = cell / (k_ - 1);
-    const std::size_t a = point_index(f, i, j), b = point_index(f, i + 1, j), c = point_index(f, i + 1, j + 1),
-                      d = point_index(f, i, j + 1);
-    if(t % 2 == 0)
-      return {{a, b, c}};
-    return {{a, c, d}};
-  }
+  /// The grid point (i, j) of patch f.
+  std::size_t point_index(std::size_t f, std::size_t i, std::size_t j) const { return (f * k_ + j) * k_ + i; }
 
 private:
   double grid(std::size_t i) const { return i + 1 == k_ ? 1. : double(i) / double(k_ - 1); }
-  std::size_t point_index(std::size_t f, std::size_t i, std::size_t j) const { return (f * k_ + j) * k_ + i; }
 
   std::size_t k_ = 0;
   std::vector<Eigen::Vector3d> points_, normals_;
