@@ -128,17 +128,29 @@ TEST(ConvertMesh, VertexOrderOfTheFileDoesNotMatter)
 
 namespace {
 
-/// A closed mesh of genus >= 2 from the shared meshes gets a measured surface at 0.2% / 0.1, and
-/// the report says that its T-mesh is not analysis-suitable when, and only when, it is not.
-void expect_measured_surface(const std::string& file, std::size_t rectangles)
+/// Fits the shared mesh `file` at 0.2% / 0.1; skips the test when the mesh is not there (the
+/// caller returns when the test is skipped or has failed).
+void fit_shared_mesh(const std::string& file, TSF::T_spline_surface<K>& surface, TSF::Fitting_report& r)
 {
   const std::string path = tsf_test::find_mesh(file);
   if(path.empty())
     GTEST_SKIP() << file << " (shared development meshes) not found";
   Mesh m;
   ASSERT_TRUE(TSF::read_and_check_mesh(path, m).is_valid());
+  r = TSF::fit_T_spline(m, surface, TSF::parameters::position_tolerance(0.002));
+}
+
+bool skipped_or_failed() { return testing::Test::IsSkipped() || testing::Test::HasFatalFailure(); }
+
+/// A closed mesh of genus >= 2 from the shared meshes gets a measured surface at 0.2% / 0.1, and
+/// the report says that its T-mesh is not analysis-suitable when, and only when, it is not.
+void expect_measured_surface(const std::string& file, std::size_t rectangles)
+{
   TSF::T_spline_surface<K> surface;
-  const TSF::Fitting_report r = TSF::fit_T_spline(m, surface, TSF::parameters::position_tolerance(0.002));
+  TSF::Fitting_report r;
+  fit_shared_mesh(file, surface, r);
+  if(skipped_or_failed())
+    return;
   ASSERT_TRUE(r.status == TSF::Fitting_report::CONVERGED || r.status == TSF::Fitting_report::NOT_CONVERGED) << r.message;
   ASSERT_TRUE(r.result.has_value());
   EXPECT_GT(surface.number_of_bezier_elements(), rectangles); // more than one element per rectangle
@@ -183,13 +195,11 @@ TEST(ConvertMesh, GenusFourGetsAMeasuredSurface)
 // themselves still keep the mesh side at 0.51% (0.70% before border vertices got a weight floor).
 TEST(ConvertMesh, AKinkedRimKeepsTheSurfaceCloseToTheMesh)
 {
-  const std::string path = tsf_test::find_mesh("face_scan.off");
-  if(path.empty())
-    GTEST_SKIP() << "face_scan.off (shared development meshes) not found";
-  Mesh m;
-  ASSERT_TRUE(TSF::read_and_check_mesh(path, m).is_valid());
   TSF::T_spline_surface<K> surface;
-  const TSF::Fitting_report r = TSF::fit_T_spline(m, surface, TSF::parameters::position_tolerance(0.002));
+  TSF::Fitting_report r;
+  fit_shared_mesh("face_scan.off", surface, r);
+  if(skipped_or_failed())
+    return;
   ASSERT_TRUE(r.result.has_value()) << r.message;
   std::cout << "face_scan at 0.2%: " << surface.number_of_control_points() << " control points, "
             << r.error.relative_max_distance_mesh_to_surface << " mesh to surface, "
