@@ -4,7 +4,8 @@
 // against the uniform tensor-product baseline on a bump, a flat band spanned by long triangles,
 // a coarse torus held by the distance corrections (at the mesh's boundary on the surface side
 // only), the weight floor of border vertices, a folded patch made stiff, which elements the
-// normal and position errors refine, and a real mesh through the conformal net.
+// normal and position errors refine, a chart sliver's Jacobian unstretched, and a real mesh
+// through the conformal net.
 #include <CGAL/T_spline_fitting/conformal_net.h>
 #include <CGAL/T_spline_fitting/fit_T_spline.h>
 #include <CGAL/T_spline_fitting/mesh_checks.h>
@@ -579,6 +580,44 @@ TEST(FitTSpline, AFlatBandSpannedByLongTrianglesIsHeldBySamplesInsideThem)
     }
   std::cout << "surface to trough (analytic) " << sag / f.error.bbox_diagonal << "\n";
   EXPECT_LE(sag / f.error.bbox_diagonal, 0.001);
+}
+
+// A flat grid whose chart squeezes one row of faces into slivers (its vertices' chart points
+// moved to 1% of a row below the next row, their 3D points left): those faces' Jacobians
+// stretch by 100 and are unstretched, to the rotation of the chart (the identity) times the
+// smaller singular value; the row below stretches by 1.99 and keeps its Jacobian.
+TEST(FitTSpline, AChartSliverOfAFaceThatIsNotOneLosesItsStretch)
+{
+  Eigen::Matrix<double, 3, 2> J;
+  J << 3, 0, 0, 0.5, 0, 0;
+  EXPECT_NEAR(I::chart_distortion(J), 6, 1e-12);
+  const Eigen::Matrix<double, 3, 2> unstretched = I::unstretched_jacobian(J);
+  EXPECT_LE((unstretched - 0.5 * Eigen::Matrix<double, 3, 2>::Identity()).norm(), 1e-12);
+
+  const int n = 8;
+  Parameterized_mesh p = tsf_test::bump(1, 1, 0, 0.5, 0.5, 1, n, n);
+  const double h = double(p.complex.height(0)) * p.complex.unit() / n;
+  for(int i = 0; i <= n; ++i)
+    p.chart[std::size_t(4 * (n + 1) + i)].v = h * (5 - 0.01);
+  const I::Fitting_samples samples = samples_of(p);
+  EXPECT_EQ(samples.tangents.size(), std::size_t(2 * n * n));
+  EXPECT_EQ(samples.stretched_faces, std::size_t(2 * n));
+  std::size_t slivers = 0;
+  for(const I::Tangent_sample& t : samples.tangents)
+  {
+    const double row = t.point.y() * n; // 3D and flat (before the squeeze) agree on the grid
+    if(row > 4 && row < 5)
+    {
+      ++slivers;
+      // 3D per flat is 1 along the rows, 100 across them before: 1 in both directions after.
+      EXPECT_NEAR(t.du.x(), 1, 1e-9);
+      EXPECT_NEAR(t.dv.y(), 1, 1e-9);
+      EXPECT_NEAR(t.du.y() * t.du.y() + t.dv.x() * t.dv.x(), 0, 1e-18);
+    }
+    else if(row > 3 && row < 4)
+      EXPECT_NEAR(t.dv.y(), 1 / 1.99, 1e-9); // flat rows 1.99 times as high: kept
+  }
+  EXPECT_EQ(slivers, std::size_t(2 * n));
 }
 
 // Wrong inputs give a message, not a crash.

@@ -10,7 +10,9 @@
 //   triangle (3D edges against flat edges: the derivative targets X_u, X_v; translations between
 //   charts do not change it), turned into the tangent plane of that normal. A face gets no
 //   tangent sample when its chart triangle cannot be framed in one chart (see
-//   face_chart_frames.h), is degenerate, or is flipped against the face's orientation;
+//   face_chart_frames.h), is degenerate, or is flipped against the face's orientation. Where
+//   the chart triangle is a sliver of a face that is not one, the Jacobian loses its stretch
+//   (see largest_chart_distortion);
 // - on faces much longer than the mesh's typical edge (a flat region closed by a few long
 //   triangles, like the bottom of a jug), position samples inside the face too, because the
 //   vertices alone leave its interior to the regularisation (see large_face_subdivisions()).
@@ -28,6 +30,7 @@
 #include <CGAL/number_utils.h>
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -73,6 +76,7 @@ struct Fitting_samples
   std::size_t unframed_faces = 0;   ///< not expressible in one chart
   std::size_t flipped_faces = 0;    ///< chart triangle of negative orientation
   std::size_t degenerate_faces = 0; ///< zero area in 3D or in the chart
+  std::size_t stretched_faces = 0;  ///< Jacobian unstretched (chart_distortion above largest_chart_distortion)
   double flipped_area = 0;          ///< 3D area of the flipped faces
 
   /// The mesh's area per vertex sample: the squared sample spacing, and the weight of a vertex of mean area.
@@ -84,6 +88,36 @@ struct Fitting_samples
     return area / double(std::max<std::size_t>(1, vertices));
   }
 };
+
+/// A conformal chart maps every face to a similar triangle: the Jacobian of a chart triangle
+/// stretches both directions alike. At a zero of the form, where the flat chart closes around a
+/// cone, a few chart triangles are slivers of faces that are not (fertility: 10 of 9000 faces
+/// stretch by more than 4, the worst by 144; eight's worst by 233; kitten's none by more than 2).
+/// The sliver's narrow direction gives a derivative target up to 160 times the typical one. A
+/// fit that follows it lands far off the mesh, one that does not stays on it, and which of the
+/// two a round of the fit ends on changed with the round-off of the BLAS (fertility at 0.2%:
+/// 0 or 511 folded patches). Above this ratio the Jacobian keeps its rotation and its smaller
+/// singular value, the one along the sliver (the design notes give the figures).
+constexpr double largest_chart_distortion = 8;
+
+/// sigma_1 / sigma_2 of a chart triangle's Jacobian J (3D per flat): 1 for a similar triangle.
+inline double chart_distortion(const Eigen::Matrix<double, 3, 2>& J)
+{
+  const Eigen::Matrix2d g = J.transpose() * J; // the face's metric in the chart
+  const double half_trace = 0.5 * g.trace(), det = g.determinant();
+  const double root = std::sqrt(std::max(0.0, half_trace * half_trace - det));
+  const double smallest = half_trace - root;
+  return smallest > 0 ? std::sqrt((half_trace + root) / smallest) : HUGE_VAL;
+}
+
+/// J without its stretch: the rotation of its polar decomposition J = R S, scaled by the
+/// smaller singular value.
+inline Eigen::Matrix<double, 3, 2> unstretched_jacobian(const Eigen::Matrix<double, 3, 2>& J)
+{
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> metric(J.transpose() * J);
+  const double smallest = std::sqrt(std::max(0.0, metric.eigenvalues()[0]));
+  return smallest * (J * metric.operatorInverseSqrt());
+}
 
 /// How many times to split the edges of a face whose longest edge is `longest` so that its pieces
 /// are about as long as two typical edges of the mesh (`median_edge`): 1 (no inner samples)
@@ -191,7 +225,12 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
     Eigen::Matrix2d Z;
     Z.col(0) = z1;
     Z.col(1) = z2;
-    const Eigen::Matrix<double, 3, 2> J = E * Z.inverse();
+    Eigen::Matrix<double, 3, 2> J = E * Z.inverse();
+    if(chart_distortion(J) > largest_chart_distortion)
+    {
+      J = unstretched_jacobian(J);
+      ++s.stretched_faces;
+    }
     Tangent_sample t;
     t.patch = fr.patch;
     t.u = (fr.corners[0][0] + fr.corners[1][0] + fr.corners[2][0]) / 3;
