@@ -18,5 +18,6 @@ if [ "$status" -ne 0 ] && [ "$status" -ne 3 ]; then
 fi
 echo
 echo "Open demo_output/kitten.step or .iges in FreeCAD (File > Open) or any STEP/IGES viewer;"
-echo "demo_output/kitten.error.ply shows the input coloured by its distance to the surface;"
+echo "demo_output/kitten.error.ply shows the input coloured by its distance to the surface,"
+echo "demo_output/kitten.normal_error.ply by its normal error (red: the normal tolerance);"
 echo "demo_output/kitten.report.json has the figures."

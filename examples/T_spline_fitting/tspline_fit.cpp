@@ -126,7 +126,9 @@ int run_layout_only(const Options& opt)
     report.add_timing("layout", net.figures.seconds);
   }
   report.layout = TSF::summarize_layout(net);
-  report.status = net.is_valid() ? TSF::Fitting_report::LAYOUT_ONLY : TSF::Fitting_report::FAILED;
+  const bool refused = !net.is_valid() && TSF::internal::layout_failure_is_the_inputs(net.status);
+  report.status = net.is_valid() ? TSF::Fitting_report::LAYOUT_ONLY
+                                 : refused ? TSF::Fitting_report::UNSUPPORTED_INPUT : TSF::Fitting_report::FAILED;
   if(!net.is_valid())
     report.message = net.status.message + (net.validation.problems.empty() ? "" : " (" + net.validation.problems + ")");
   std::string message;
@@ -135,6 +137,8 @@ int run_layout_only(const Options& opt)
                                              TSF::parameters::overwrite(opt.force));
   if(!write_report(report_path, report, opt.force))
     return EXIT_INTERNAL;
+  if(refused)
+    return refuse_unsupported(TSF::internal::layout_refusal(report.message));
   if(!net.is_valid())
   {
     std::cerr << "tspline_fit: internal error: the layout failed: " << report.message
@@ -152,8 +156,9 @@ int run_layout_only(const Options& opt)
 int run_conversion(const Options& opt)
 {
   const std::string step = opt.output + ".step", iges = opt.output + ".iges", native = opt.output + ".tspline",
-                    report_path = opt.output + ".report.json", ply = opt.output + ".error.ply";
-  if(!outputs_are_free(opt, {step, iges, native, report_path, ply}))
+                    report_path = opt.output + ".report.json", ply = opt.output + ".error.ply",
+                    normal_ply = opt.output + ".normal_error.ply";
+  if(!outputs_are_free(opt, {step, iges, native, report_path, ply, normal_ply}))
     return EXIT_USAGE;
   const auto start = std::chrono::steady_clock::now();
   Progress_printer progress(opt.quiet);
@@ -202,6 +207,9 @@ int run_conversion(const Options& opt)
     check(TIO::write_error_PLY(ply, mesh, report.error, message,
                                TSF::parameters::position_tolerance(opt.position_tolerance).overwrite(opt.force)),
           ply);
+    check(TIO::write_normal_error_PLY(normal_ply, mesh, report.error, message,
+                                      TSF::parameters::normal_tolerance(opt.normal_tolerance).overwrite(opt.force)),
+          normal_ply);
     report.add_timing("export", stage.finish());
   }
   written = write_report(report_path, report, opt.force) && written;
@@ -217,7 +225,8 @@ int run_conversion(const Options& opt)
                 100 * r.max_distance_mesh_to_surface, 100 * r.max_distance_surface_to_mesh,
                 100 * opt.position_tolerance, r.max_cell_normal_error, opt.normal_tolerance, seconds_since(start));
   std::cout << line << "wrote " << step << ", " << iges << " (open them in FreeCAD or any STEP/IGES viewer), "
-            << native << ", " << report_path << " and " << ply << " (the input coloured by distance)\n";
+            << native << ", " << report_path << ", " << ply << " and " << normal_ply
+            << " (the input coloured by distance and by normal error)\n";
   if(!r.converged)
   {
     std::cerr << "tspline_fit: the tolerances were not met: " << report.message

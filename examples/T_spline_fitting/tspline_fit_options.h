@@ -31,7 +31,7 @@ inline void print_help(std::ostream& out)
          "\n"
          "Converts a triangle mesh (OFF, OBJ, PLY or STL) into a T-spline surface that meets the\n"
          "position and normal tolerances, and writes BASE.step, BASE.iges, BASE.tspline,\n"
-         "BASE.report.json and BASE.error.ply.\n"
+         "BASE.report.json, BASE.error.ply and BASE.normal_error.ply.\n"
          "\n"
          "Options:\n"
          "  --position-tolerance X  largest distance between mesh and surface, as a fraction of\n"

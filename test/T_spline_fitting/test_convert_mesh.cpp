@@ -210,6 +210,15 @@ TEST(ConvertMesh, AKinkedRimKeepsTheSurfaceCloseToTheMesh)
 
 // A missed normal tolerance is explained by the worst cell: where it is, its size on the surface
 // and how many mesh samples are nearest to it; a cell nearest to none is said to be unheld.
+TEST(ConvertMesh, PlacesAreNamedToATenthOfAPercentOfTheDiagonalWhereverTheMeshLies)
+{
+  EXPECT_EQ(TSF::internal::point_text(-0.459, -0.318, -0.383, 2.66), "(-0.459, -0.318, -0.383)");
+  // The same kitten moved a few million units away: three digits would say only (1e+06, -2e+06, 3e+06).
+  EXPECT_EQ(TSF::internal::point_text(1000000.459, -2000000.318, 3000000.383, 2.66),
+            "(1000000.459, -2000000.318, 3000000.383)");
+  EXPECT_EQ(TSF::internal::point_text(-4.59e7, 3.18e7, 1e5, 2.66e8), "(-4.59e+07, 3.18e+07, 1e+05)");
+}
+
 TEST(ConvertMesh, MissedNormalToleranceNamesTheWorstCellAndItsSamples)
 {
   TSF::T_spline_surface<K> plane = tsf_test::uniform_surface(tsf_test::rectangle_complex(), 512);

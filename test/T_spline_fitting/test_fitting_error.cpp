@@ -383,6 +383,48 @@ TEST(Fitting_error, a_tilted_patch_has_the_normal_error_of_its_angle)
   EXPECT_NEAR(e.max_normal_error, expected, 1e-12);
   // Every vertex, edge midpoint and face centroid of the 6 x 6 grid mesh, and the 8 x 8 patch grid.
   EXPECT_EQ(e.patches[0].normal_samples, 7u * 7u + (2u * 6u * 7u + 6u * 6u) + 6u * 6u * 2u + 64u);
+  ASSERT_EQ(e.vertex_normal_errors.size(), 7u * 7u);
+  for(double v : e.vertex_normal_errors)
+    EXPECT_NEAR(v, expected, 1e-12);
+}
+
+TEST(Fitting_error, the_normal_error_PLY_shows_every_vertex_normal_error)
+{
+  const double a = 0.3, expected = 2 * std::sin(a / 2);
+  const Patch_complex tilted = single_patch(flat_patch({{0., 0., 0.}}, {{1., 0., 0.}}, {{0., std::cos(a), std::sin(a)}}));
+  const Mesh mesh = plane_mesh(0., 1., 0., 6);
+  const TSF::Fitting_error e = TSF::measure_fitting_error(mesh, tilted);
+  const std::string path = tsf_test::scratch_dir() + "/normal_error.ply";
+  std::string message;
+  // Green at half the tolerance, magenta above it.
+  for(const double tolerance : {2 * expected, 0.5 * expected})
+  {
+    ASSERT_TRUE(TSF::IO::write_normal_error_PLY(path, mesh, e, message,
+                                                TSF::parameters::normal_tolerance(tolerance).overwrite(true)))
+        << message;
+    std::ifstream in(path, std::ios::binary);
+    const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_NE(data.find("comment T_spline_fitting normal error map"), std::string::npos);
+    const std::size_t body = data.find("end_header\n") + 11;
+    ASSERT_GE(data.size(), body + 31 * num_vertices(mesh));
+    const std::array<unsigned char, 3> rgb = TSF::IO::internal::error_colour(expected, tolerance);
+    EXPECT_EQ(rgb, (tolerance > expected ? std::array<unsigned char, 3>{{0, 255, 0}} : std::array<unsigned char, 3>{{255, 0, 255}}));
+    for(std::size_t i = 0; i < num_vertices(mesh); ++i)
+    {
+      const char* record = data.data() + body + 31 * i;
+      float quality;
+      std::memcpy(&quality, record + 27, 4);
+      EXPECT_NEAR(quality, expected, 1e-6);
+      for(int c = 0; c < 3; ++c)
+        EXPECT_EQ(static_cast<unsigned char>(record[24 + c]), rgb[c]);
+    }
+  }
+  EXPECT_FALSE(TSF::IO::write_normal_error_PLY(path, mesh, e, message));
+  EXPECT_NE(message.find("exists"), std::string::npos) << message;
+  const Mesh other = plane_mesh(0., 1., 0., 2);
+  EXPECT_FALSE(TSF::IO::write_normal_error_PLY(path + ".other.ply", other, e, message));
+  EXPECT_NE(message.find("vertex normal errors"), std::string::npos) << message;
+  EXPECT_FALSE(tsf_test::file_exists(path + ".other.ply"));
 }
 
 TEST(Fitting_error, the_facet_deviation_is_how_far_the_faces_turn_from_the_vertex_normals)

@@ -128,6 +128,45 @@ TEST(TsplineFitCli, UnsupportedTopologiesExitWithTwoAndSaySo)
   }
 }
 
+TEST(TsplineFitCli, AMeshPressedFlatIsRefusedWithTwoNotReportedAsOurError)
+{
+  // The shipped kitten squeezed to a billionth of its height: its two sheets lie on each other,
+  // and no candidate form gives a layout (caps, folded chart triangles).
+  const std::string dir = tsf_test::scratch_dir();
+  std::ifstream in(tsf_test::find_mesh("kitten.off"));
+  std::string header;
+  std::size_t nv = 0, nf = 0, ne = 0;
+  in >> header >> nv >> nf >> ne;
+  ASSERT_EQ(header, "OFF");
+  std::ostringstream flat;
+  flat.precision(17);
+  flat << "OFF\n" << nv << " " << nf << " 0\n";
+  for(std::size_t i = 0; i < nv; ++i)
+  {
+    double x, y, z;
+    in >> x >> y >> z;
+    flat << x << " " << y << " " << 1e-9 * z << "\n";
+  }
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    std::size_t n, a, b, c;
+    in >> n >> a >> b >> c;
+    flat << n << " " << a << " " << b << " " << c << "\n";
+  }
+  ASSERT_TRUE(in) << "kitten.off could not be read";
+  const std::string mesh = tsf_test::write_file(dir, "kitten_flat.off", flat.str());
+  for(const std::string mode : {"", "--layout-only "})
+  {
+    SCOPED_TRACE(mode);
+    const auto r = run_command(tspline_fit() + " " + mode + "--quiet --force '" + mesh + "' --output '" + dir + "/flat'", dir);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("input not supported: no conformal layout of this mesh could be built"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("remesh or repair it"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+    EXPECT_FALSE(tsf_test::file_exists(dir + "/flat.step"));
+  }
+}
+
 TEST(TsplineFitCli, LayoutOnlyWritesTheReportAndThePicture)
 {
   const std::string dir = tsf_test::scratch_dir();
@@ -166,7 +205,7 @@ TEST(TsplineFitCli, ConversionWritesEveryOutputAndAnHonestReport)
   const std::string base = dir + "/torus";
   const auto r = run_command(tspline_fit() + " '" + mesh + "' --output '" + base + "'", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for(const char* ext : {".step", ".iges", ".tspline", ".report.json", ".error.ply"})
+  for(const char* ext : {".step", ".iges", ".tspline", ".report.json", ".error.ply", ".normal_error.ply"})
     EXPECT_TRUE(tsf_test::file_exists(base + ext)) << ext;
   EXPECT_NE(r.out.find("converged"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("fitting"), std::string::npos) << r.err; // the stages are shown

@@ -104,6 +104,10 @@ struct Fitting_error
 
   /// Distance from every mesh vertex to the surface (model units), by vertex index.
   std::vector<double> vertex_distances;
+  /// |n_mesh - n_S| at every mesh vertex and its foot point on the surface, by vertex index
+  /// (negative where there is no normal: a degenerate neighbourhood or no surface). The
+  /// tolerance is on the mean per cell; this is where, within the cells, the normals are off.
+  std::vector<double> vertex_normal_errors;
 
   std::vector<Patch_error> patches;
 

@@ -72,7 +72,7 @@ struct Fitting_report
   {
     CONVERGED,         ///< both tolerances hold on the surface
     NOT_CONVERGED,     ///< the best surface found is kept; `message` says why the fit stopped
-    UNSUPPORTED_INPUT, ///< a topology this version does not convert; `message` says which
+    UNSUPPORTED_INPUT, ///< a topology, or a geometry defeating the layout, this version does not convert; `message` says which
     FAILED,            ///< a stage failed; `message` says which and why
     LAYOUT_ONLY        ///< only the layout was asked for (and found)
   };

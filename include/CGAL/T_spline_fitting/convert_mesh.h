@@ -149,6 +149,38 @@ inline double distance_between(const std::array<double, 3>& a, const std::array<
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
+/// Whether a failed conformal structure is due to the mesh's geometry rather than to a stage:
+/// no candidate form fits a layout, the conformal factor collapses (long protrusions) or a face
+/// has no area. Such meshes are refused as not supported (exit 2), not reported as our failure.
+inline bool layout_failure_is_the_inputs(const Conformal_status& status)
+{
+  return status.code == Conformal_status::NO_ADMISSIBLE_FORM || status.code == Conformal_status::COLLAPSED ||
+         status.code == Conformal_status::DEGENERATE_FACE;
+}
+
+/// The refusal of such a mesh: what failed and what to do.
+inline std::string layout_refusal(const std::string& why)
+{
+  return "no conformal layout of this mesh could be built: " + why +
+         "; its geometry defeats the parameterization (for example sheets pressed flat onto each other, sliver "
+         "faces or long thin protrusions): inspect it (tspline_fit --info), remesh or repair it; if it looks "
+         "sound, please report it";
+}
+
+/// "(x, y, z)" with enough significant digits to tell apart points 0.1% of `diagonal` apart,
+/// wherever the mesh lies (a part placed a million units from the origin still gets a usable place).
+inline std::string point_text(double x, double y, double z, double diagonal)
+{
+  const double largest = (std::max)({std::abs(x), std::abs(y), std::abs(z)});
+  int digits = 3;
+  if(diagonal > 0 && largest > diagonal && std::isfinite(largest))
+    digits += int(std::ceil(std::log10(largest / diagonal)));
+  std::ostringstream out;
+  out.precision((std::min)(digits, 17));
+  out << "(" << x << ", " << y << ", " << z << ")";
+  return out.str();
+}
+
 /// When the position tolerance was missed: the spikes of the mesh higher than it (a smooth
 /// surface within the tolerance of such a tip bends as steeply as the spike, against the normal
 /// tolerance), and whether the largest distance is at one of them. Empty without such spikes.
@@ -165,8 +197,8 @@ inline std::string spike_explanation(const Mesh_faceting& faceting, const Fittin
   out << "; the mesh has " << faceting.spikes << " spike" << (faceting.spikes == 1 ? "" : "s")
       << " (vertices standing steeply out of the plane of their neighbours), " << high
       << (high == faceting.highest_spikes.size() && high < faceting.spikes ? " or more" : "")
-      << " of them higher than the tolerance, the highest " << 100 * top.height << "% of the diagonal at ("
-      << top.point[0] << ", " << top.point[1] << ", " << top.point[2] << ")";
+      << " of them higher than the tolerance, the highest " << 100 * top.height << "% of the diagonal at "
+      << point_text(top.point[0], top.point[1], top.point[2], e.bbox_diagonal);
   // The largest distance at a spike: within the spike's height of its tip.
   for(const Mesh_faceting::Spike& s : faceting.highest_spikes)
   {
@@ -174,8 +206,7 @@ inline std::string spike_explanation(const Mesh_faceting& faceting, const Fittin
     const double d = distance_between(p, s.point);
     if(e.relative_max_distance_mesh_to_surface > position_tolerance && d <= s.height * e.bbox_diagonal)
     {
-      out << "; the largest distance is at the spike at (" << s.point[0] << ", " << s.point[1] << ", " << s.point[2]
-          << ")";
+      out << "; the largest distance is at the spike at " << point_text(s.point[0], s.point[1], s.point[2], e.bbox_diagonal);
       break;
     }
   }
@@ -198,8 +229,8 @@ inline std::string boundary_kink_explanation(const Mesh_faceting& faceting, cons
       continue;
     std::ostringstream out;
     out.precision(3);
-    out << "; there the mesh's boundary turns back at a kink at (" << k.point[0] << ", " << k.point[1] << ", "
-        << k.point[2] << "), by " << k.turn_degrees()
+    out << "; there the mesh's boundary turns back at a kink at " << point_text(k.point[0], k.point[1], k.point[2], e.bbox_diagonal)
+        << ", by " << k.turn_degrees()
         << " degrees over an edge shorter than half the median edge (the mesh has " << faceting.boundary_kinks
         << " such kink" << (faceting.boundary_kinks == 1 ? "" : "s") << "): the surface's edge is a smooth curve "
         << "through the boundary and follows such a hook only with cells smaller than the faces; smooth the boundary "
@@ -226,8 +257,7 @@ std::string tolerance_miss_explanation(const Fitting_report& report, const T_spl
     const Fitting_error::Point& p = e.largest_distance_point();
     const std::size_t cell = surface_side ? e.worst_surface_sample.patch : e.worst_mesh_sample.patch;
     out << "; the largest distance (" << 100 * e.relative_Hausdorff_distance << "% of the diagonal, "
-        << (surface_side ? "surface to mesh" : "mesh to surface") << ") is at (" << p[0] << ", " << p[1] << ", " << p[2]
-        << ")";
+        << (surface_side ? "surface to mesh" : "mesh to surface") << ") is at " << point_text(p[0], p[1], p[2], e.bbox_diagonal);
     if(cell < e.patches.size())
       out << ", on a cell nearest to " << e.patches[cell].mesh_samples << " mesh samples";
   }
@@ -250,8 +280,8 @@ std::string tolerance_miss_explanation(const Fitting_report& report, const T_spl
     const double y0 = double(el.box.y0) * surface.unit(), y1 = double(el.box.y1) * surface.unit();
     const double u = 0.5 * (x0 + x1), v = 0.5 * (y0 + y1);
     const auto c = surface.point(el.rectangle, u, v);
-    out << "; the worst cell (mean normal error " << e.max_cell_normal_error << ") is near (" << CGAL::to_double(c.x())
-        << ", " << CGAL::to_double(c.y()) << ", " << CGAL::to_double(c.z()) << ")";
+    out << "; the worst cell (mean normal error " << e.max_cell_normal_error << ") is near "
+        << point_text(CGAL::to_double(c.x()), CGAL::to_double(c.y()), CGAL::to_double(c.z()), e.bbox_diagonal);
     // Its size on the surface, and how many mesh samples (vertices, edge midpoints, face
     // centroids) have their nearest surface point on it: none means that the data do not hold
     // the surface there (design notes: slivers between nearly coincident knot lines).
@@ -376,8 +406,12 @@ Fitting_report fit_T_spline(const TriangleMesh& mesh, T_spline_surface<GeomTrait
   report.add_timing("layout", net.figures.seconds);
   report.layout = summarize_layout(net);
   if(!net.is_valid())
-    return stop(Fitting_report::FAILED, "the conformal net failed: " + net.status.message +
-                                             (net.validation.problems.empty() ? "" : " (" + net.validation.problems + ")"));
+  {
+    const std::string why = net.status.message + (net.validation.problems.empty() ? "" : " (" + net.validation.problems + ")");
+    if(internal::layout_failure_is_the_inputs(net.status))
+      return stop(Fitting_report::UNSUPPORTED_INPUT, internal::layout_refusal(why));
+    return stop(Fitting_report::FAILED, "the conformal net failed: " + why);
+  }
   // The preferred layout first; a valid alternative (genus >= 2) when no initial T-mesh could be
   // built on it (its closure may not stay local).
   std::vector<const Conformal_net<Work_mesh>*> layouts{&net};

@@ -222,6 +222,7 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
     w.foot_point = to_point(evaluate(w.patch, w.u, w.v).point);
   };
   result.vertex_distances.assign(samples.vertices, has_surface ? 0. : infinity);
+  result.vertex_normal_errors.assign(samples.vertices, -1.);
   double sum_of_squares = 0.;
   std::size_t worst_foot = feet.size();
   std::vector<std::size_t> farthest_foot_of_patch(surface.faces.size(), feet.size());
@@ -230,7 +231,10 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
     const Foot& foot = feet[s];
     sum_of_squares += foot.distance * foot.distance;
     if(s < samples.vertices)
+    {
       result.vertex_distances[s] = foot.distance;
+      result.vertex_normal_errors[s] = foot.normal_error;
+    }
     if(worst_foot == feet.size() || foot.distance > feet[worst_foot].distance)
       worst_foot = s;
     if(!has_surface)

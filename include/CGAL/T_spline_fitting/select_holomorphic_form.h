@@ -243,6 +243,8 @@ Holomorphic_form evaluate_holomorphic_form(const Holomorphic_basis<TriangleMesh>
   if(h.flipped_outside_zero_stars > 0)
     why << h.flipped_outside_zero_stars << " folded chart triangles away from the zeros; ";
   h.rejection = why.str();
+  if(h.rejection.size() >= 2)
+    h.rejection.resize(h.rejection.size() - 2); // the last "; "
   return h;
 }
 
