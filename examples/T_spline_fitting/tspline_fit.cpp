@@ -130,7 +130,7 @@ int run_layout_only(const Options& opt)
   report.status = net.is_valid() ? TSF::Fitting_report::LAYOUT_ONLY
                                  : refused ? TSF::Fitting_report::UNSUPPORTED_INPUT : TSF::Fitting_report::FAILED;
   if(!net.is_valid())
-    report.message = net.status.message + (net.validation.problems.empty() ? "" : " (" + net.validation.problems + ")");
+    report.message = net.failure_reason();
   std::string message;
   const bool picture = net.complex.is_finalized() &&
                        TIO::write_layout_SVG(svg_path, net.complex, mesh, net.chart, message,

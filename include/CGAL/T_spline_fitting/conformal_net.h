@@ -79,6 +79,11 @@ struct Conformal_net
   std::vector<Conformal_net> alternatives;
 
   bool is_valid() const { return status.is_ok() && validation.valid; }
+  /// Why the net is not valid: the status message and the failed checks.
+  std::string failure_reason() const
+  {
+    return status.message + (validation.problems.empty() ? "" : " (" + validation.problems + ")");
+  }
 };
 
 namespace internal {

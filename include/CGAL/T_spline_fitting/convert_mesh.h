@@ -407,7 +407,7 @@ Fitting_report fit_T_spline(const TriangleMesh& mesh, T_spline_surface<GeomTrait
   report.layout = summarize_layout(net);
   if(!net.is_valid())
   {
-    const std::string why = net.status.message + (net.validation.problems.empty() ? "" : " (" + net.validation.problems + ")");
+    const std::string why = net.failure_reason();
     if(internal::layout_failure_is_the_inputs(net.status))
       return stop(Fitting_report::UNSUPPORTED_INPUT, internal::layout_refusal(why));
     return stop(Fitting_report::FAILED, "the conformal net failed: " + why);
