@@ -5,6 +5,7 @@
 
 #include <CGAL/T_spline_fitting/Fitting_visitor.h>
 
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -21,9 +22,11 @@ public:
   {
     stage_ = stage;
     last_percent_ = -1;
+    last_line_ = std::chrono::steady_clock::now();
     if(!quiet_ && !terminal_)
       std::cerr << "[tspline_fit] " << stage << " ...\n";
-    progress(0);
+    if(terminal_)
+      progress(0);
   }
 
   void stage_finished(const std::string& stage, double seconds) override
@@ -39,9 +42,22 @@ public:
 
   bool progress(double fraction) override
   {
-    if(quiet_ || !terminal_)
+    if(quiet_)
       return true;
     const int percent = int(fraction * 100 + 0.5);
+    if(!terminal_)
+    {
+      // A log gets a line per tenth of the stage, and one at least every half minute, so that a
+      // long fit shows that it is alive.
+      const auto now = std::chrono::steady_clock::now();
+      if((percent / 10 > last_percent_ / 10 && percent >= 10) || now - last_line_ > std::chrono::seconds(30))
+      {
+        std::cerr << "[tspline_fit] " << stage_ << " " << percent << "%\n";
+        last_line_ = now;
+        last_percent_ = percent;
+      }
+      return true;
+    }
     if(percent == last_percent_)
       return true;
     last_percent_ = percent;
@@ -55,6 +71,7 @@ private:
   bool quiet_, terminal_;
   std::string stage_;
   int last_percent_ = -1;
+  std::chrono::steady_clock::time_point last_line_;
 };
 
 } // namespace tspline_fit

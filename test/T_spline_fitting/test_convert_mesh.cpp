@@ -47,6 +47,30 @@ TEST(ConvertMesh, RefusesTopologiesItDoesNotConvertYetAndSaysWhy)
   EXPECT_EQ(surface.number_of_control_points(), 0u);
 }
 
+TEST(ConvertMesh, ATriangleIsRefusedUnsplitAndConvertedOnceItsChecksSplitAnEdge)
+{
+  // A disk whose boundary has 3 vertices has no rectangle map (one corner per boundary vertex):
+  // the library call says what to do, and the checks do it.
+  std::istringstream off("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  Mesh triangle;
+  ASSERT_TRUE(CGAL::IO::read_OFF(off, triangle));
+  TSF::T_spline_surface<K> surface;
+  const TSF::Fitting_report refused = TSF::fit_T_spline(triangle, surface);
+  EXPECT_EQ(refused.status, TSF::Fitting_report::UNSUPPORTED_INPUT);
+  EXPECT_NE(refused.message.find("only 3 vertices"), std::string::npos) << refused.message;
+  EXPECT_NE(refused.message.find("check_and_repair_mesh()"), std::string::npos) << refused.message;
+
+  Mesh split;
+  const TSF::Mesh_check_result checked = TSF::check_and_repair_mesh(triangle, split);
+  ASSERT_TRUE(checked.is_valid()) << checked.problem.message();
+  ASSERT_EQ(checked.facts.repairs.split_boundary_edges, 1u);
+  const TSF::Fitting_report r = TSF::fit_T_spline(split, surface);
+  EXPECT_EQ(r.status, TSF::Fitting_report::CONVERGED) << r.message;
+  EXPECT_LE(std::max(r.error.relative_max_distance_mesh_to_surface, r.error.relative_max_distance_surface_to_mesh),
+            0.002);
+  EXPECT_LT(r.error.max_cell_normal_error, 1e-9) << "the surface is the triangle's plane";
+}
+
 TEST(ConvertMesh, ThinnedParameterizationFitsTheFullInput)
 {
   // 4608 vertices, thinned to 1500 for the conformal structure and the net.

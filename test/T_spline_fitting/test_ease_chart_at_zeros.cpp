@@ -3,10 +3,13 @@
 //
 // Easing the chart at the zeros of the form: the radial profile (C2 onto the identity, ~ s^k at
 // the zero), and the move on the disk around an EP of valence 8: radial, inside the disk only,
-// sides kept, and the same on both sides of every gluing.
+// sides kept, and the same on both sides of every gluing; the same move at sharp boundary
+// vertices (corners and ears), whose angles on the surface are measured from their faces.
 
 #include <CGAL/T_spline_fitting/internal/ease_chart_at_zeros.h>
 #include <CGAL/T_spline_fitting/standard_complexes.h>
+
+#include "analytic_meshes.h"
 
 #include <gtest/gtest.h>
 
@@ -127,4 +130,88 @@ TEST(EaseChartAtZeros, LeavesChartsWithoutZerosAlone)
     EXPECT_EQ(eased[i].u, chart[i].u);
     EXPECT_EQ(eased[i].v, chart[i].v);
   }
+}
+
+TEST(EaseChartAtBoundary, AnglesOfBoundaryVerticesAreTheirFacesAnglesOnTheSurface)
+{
+  // A 4 x 4 grid of the unit square: corners span a right angle, sides a straight one.
+  const tsf_test::Mesh m = tsf_test::make_rectangle(1, 1, 4, 4);
+  const std::vector<double> angle =
+      TSF::internal::boundary_vertex_angles(m, get(CGAL::vertex_point, m), get(CGAL::vertex_index, m));
+  ASSERT_EQ(angle.size(), num_vertices(m));
+  for(auto v : vertices(m))
+  {
+    const auto& p = m.point(v);
+    const bool on_x = p.x() == 0 || p.x() == 1, on_y = p.y() == 0 || p.y() == 1;
+    const double expected = on_x && on_y ? 0.5 * M_PI : on_x || on_y ? M_PI : 0;
+    EXPECT_NEAR(angle[std::size_t(v)], expected, 1e-12) << p;
+  }
+}
+
+TEST(EaseChartAtBoundary, SharpCornersAndEarsAreEasedInsideTheirRectangleAndBluntOnesAreNot)
+{
+  TSF::Rectangle_complex c(1.0 / 1024);
+  ASSERT_TRUE(TSF::make_rectangle_complex(4096, 2048, c).ok); // 4 x 2
+  // Vertex 0: the corner (4, 2), 30 degrees on the surface (w = z^3). Vertex 1: an ear of 45
+  // degrees on the bottom side at x = 1 (w = z^4). Vertex 2: a blunt kink of 135 degrees on the
+  // top side (power 4/3, left alone). Then points around them, and one interior point far away.
+  std::vector<TSF::Chart_point> chart{{0, 4, 2}, {0, 1, 0}, {0, 2, 2}};
+  std::vector<double> angle{M_PI / 6, M_PI / 4, 0.75 * M_PI};
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> uniform(0, 1);
+  for(int i = 0; i < 400; ++i)
+  {
+    chart.push_back(TSF::Chart_point{0, 4 * uniform(rng), 2 * uniform(rng)});
+    chart.push_back(TSF::Chart_point{0, 4 * uniform(rng), 0}); // on the bottom side
+    angle.push_back(0);
+    angle.push_back(0);
+  }
+  const std::vector<TSF::internal::Easing_disk> disks = TSF::internal::boundary_vertices_to_ease(c, chart, angle, {});
+  ASSERT_EQ(disks.size(), 2u);
+  EXPECT_NEAR(disks[0].power, 3, 1e-12);
+  EXPECT_NEAR(disks[1].power, 4, 1e-12);
+  // The corner's quarter disk stops short of the far sides (0.9 x 2), and the two disks share the
+  // room between their centres (0.45 x sqrt(13)); the ear's half disk stops short of the left side
+  // (0.9 x 1).
+  EXPECT_NEAR(disks[0].radius, 0.45 * std::sqrt(13.0), 1e-12);
+  EXPECT_NEAR(disks[1].radius, 0.9 * 1, 1e-12);
+
+  std::size_t zeros = 9, sharp = 0;
+  const std::vector<TSF::Chart_point> eased = TSF::internal::ease_chart_at_zeros(c, chart, &zeros, angle, &sharp);
+  EXPECT_EQ(zeros, 0u);
+  EXPECT_EQ(sharp, 2u);
+  for(std::size_t i = 0; i < chart.size(); ++i)
+  {
+    const TSF::Chart_point &p = chart[i], &q = eased[i];
+    EXPECT_GE(q.u, 0);
+    EXPECT_LE(q.u, 4);
+    EXPECT_GE(q.v, 0);
+    EXPECT_LE(q.v, 2);
+    if(p.v == 0)
+    {
+      EXPECT_EQ(q.v, 0) << "points on the side stay on it";
+    }
+    bool inside = false;
+    for(std::size_t k = 0; k < disks.size(); ++k)
+    {
+      const TSF::internal::Easing_disk& d = disks[k];
+      const double r = std::hypot(p.u - d.x, p.v - d.y);
+      if(r >= d.radius || r == 0)
+        continue;
+      inside = true;
+      const double er = std::hypot(q.u - d.x, q.v - d.y);
+      EXPECT_NEAR((p.u - d.x) * (q.v - d.y) - (p.v - d.y) * (q.u - d.x), 0, 1e-12) << "radial";
+      EXPECT_NEAR(d.radius * TSF::internal::Zero_easing_profile(d.power).phi(er / d.radius), r, 1e-10);
+      EXPECT_GE(er, r);
+    }
+    if(!inside)
+    {
+      EXPECT_EQ(q.u, p.u);
+      EXPECT_EQ(q.v, p.v);
+    }
+  }
+  // Without the angles nothing on the boundary moves.
+  const std::vector<TSF::Chart_point> plain = TSF::internal::ease_chart_at_zeros(c, chart);
+  for(std::size_t i = 0; i < chart.size(); ++i)
+    EXPECT_EQ(plain[i].u, chart[i].u);
 }

@@ -5,6 +5,7 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/T_spline_fitting/mesh_checks.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include "test_support.h"
 
@@ -180,6 +181,35 @@ TEST(MeshChecks, ZeroAreaTriangleIsCollapsed)
   }
   else
     EXPECT_EQ(r.problem.kind, TSF::Input_problem::REFUSED) << r.problem.message();
+}
+
+TEST(MeshChecks, ADiskOfThreeBoundaryVerticesGetsAFourthAtTheMidpointOfItsLongestEdge)
+{
+  // One triangle: its longest edge runs from (4, 0, 0) to (0, 3, 0).
+  Mesh m;
+  const auto r = check(soup_of({{{0, 0, 0}}, {{4, 0, 0}}, {{0, 3, 0}}}, {{0, 1, 2}}), m);
+  EXPECT_EQ(r.facts.repairs.split_boundary_edges, 1u);
+  EXPECT_EQ(r.facts.repairs.total(), 1u);
+  EXPECT_EQ(r.facts.vertices, 4u);
+  EXPECT_EQ(r.facts.faces, 2u);
+  ASSERT_EQ(r.facts.components.size(), 1u);
+  EXPECT_EQ(r.facts.components[0].boundary_loops, 1u);
+  EXPECT_EQ(r.facts.components[0].genus, 0);
+  bool midpoint = false;
+  for(auto v : vertices(m))
+    midpoint = midpoint || m.point(v) == K::Point_3(2, 1.5, 0);
+  EXPECT_TRUE(midpoint);
+  double area = 0;
+  for(auto f : faces(m))
+    area += CGAL::Polygon_mesh_processing::face_area(f, m);
+  EXPECT_DOUBLE_EQ(area, 6.0) << "the split keeps the geometry";
+  EXPECT_NE(TSF::to_json(r.facts).dump().find("\"split_boundary_edges\": 1"), std::string::npos);
+
+  // A disk with four or more boundary vertices, and a closed surface, are left as they are.
+  Mesh square, tet;
+  EXPECT_EQ(check(soup_of({{{0, 0, 0}}, {{1, 0, 0}}, {{1, 1, 0}}, {{0, 1, 0}}}, {{0, 1, 2}, {0, 2, 3}}), square)
+              .facts.repairs.split_boundary_edges, 0u);
+  EXPECT_EQ(check(tetrahedron(), tet).facts.repairs.total(), 0u);
 }
 
 TEST(MeshChecks, InMemoryMeshAndSimpleCartesianKernel)

@@ -245,6 +245,20 @@ TEST(TsplineFitCli, ConversionWritesEveryOutputAndAnHonestReport)
   EXPECT_EQ(tsf_test::read_file(base + ".step"), before);
 }
 
+TEST(TsplineFitCli, ASingleTriangleIsConverted)
+{
+  // Its boundary has 3 vertices, one short of the rectangle map's corners: the checks split its
+  // longest edge, and the plane of the triangle is fitted (it used to end with exit 4).
+  const std::string dir = tsf_test::scratch_dir();
+  const std::string mesh = tsf_test::write_file(dir, "triangle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  const auto r = run_command(tspline_fit() + " '" + mesh + "' --output '" + dir + "/triangle'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json j = Json::parse(tsf_test::read_file(dir + "/triangle.report.json"));
+  EXPECT_EQ(j.at("status").as_string(), "converged");
+  EXPECT_EQ(j.at("input").at("checks").at("repairs").at("split_boundary_edges").as_number(), 1);
+  EXPECT_LT(j.at("result").at("max_cell_normal_error").as_number(), 1e-9);
+}
+
 TEST(TsplineFitCli, TooFewControlPointsExitWithThreeAndKeepTheBestSurface)
 {
   const std::string dir = tsf_test::scratch_dir();

@@ -36,6 +36,9 @@ struct Fitting_result
   /// The zeros of the form (interior EPs of valence > 4) around which the chart points were
   /// moved radially before the fit (internal/ease_chart_at_zeros.h).
   std::size_t eased_zeros = 0;
+  /// The boundary vertices sharper than the chart's angle at them (a corner of 30 degrees on a
+  /// rectangle corner, an ear on a side), around which the chart points were moved the same way.
+  std::size_t eased_boundary_vertices = 0;
   double seconds = 0;
 
   /// The "result" section of the report; `normal_tolerance` counts the cells that miss it.

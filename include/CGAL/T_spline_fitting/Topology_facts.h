@@ -77,6 +77,7 @@ struct Repair_counts
   std::size_t split_non_manifold_vertices = 0;
   std::size_t reoriented_faces = 0;           ///< flipped to agree with their neighbours
   std::size_t flipped_inward_components = 0;  ///< closed components turned outward
+  std::size_t split_boundary_edges = 0;       ///< of a disk with fewer than 4 boundary vertices, at their midpoints
   std::size_t flattened_spikes = 0;           ///< only when asked (flatten_spikes.h)
   double largest_spike_move = 0;              ///< of a flattened spike, relative to the bounding-box diagonal
 
@@ -84,7 +85,7 @@ struct Repair_counts
   {
     return merged_duplicate_vertices + removed_isolated_vertices + removed_degenerate_faces + removed_duplicate_faces +
            triangulated_polygons + split_non_manifold_vertices + reoriented_faces + flipped_inward_components +
-           flattened_spikes;
+           split_boundary_edges + flattened_spikes;
   }
 };
 
@@ -162,6 +163,7 @@ inline internal::Json to_json(const Topology_facts& f)
   r["split_non_manifold_vertices"] = f.repairs.split_non_manifold_vertices;
   r["reoriented_faces"] = f.repairs.reoriented_faces;
   r["flipped_inward_components"] = f.repairs.flipped_inward_components;
+  r["split_boundary_edges"] = f.repairs.split_boundary_edges;
   r["flattened_spikes"] = f.repairs.flattened_spikes;
   if(f.repairs.flattened_spikes > 0)
     r["largest_spike_move"] = f.repairs.largest_spike_move;
@@ -235,6 +237,7 @@ inline std::string to_table(const Topology_facts& f)
                            {"split non-manifold vertices", r.split_non_manifold_vertices},
                            {"re-oriented faces", r.reoriented_faces},
                            {"flipped inward components", r.flipped_inward_components},
+                           {"split boundary edges (corners)", r.split_boundary_edges},
                            {"flattened spikes (asked for)", r.flattened_spikes}});
   return out.str();
 }

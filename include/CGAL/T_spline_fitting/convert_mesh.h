@@ -16,6 +16,7 @@
 #include <CGAL/T_spline_fitting/mesh_checks.h>
 #include <CGAL/T_spline_fitting/named_parameters.h>
 #include <CGAL/T_spline_fitting/thin_mesh.h>
+#include <CGAL/T_spline_fitting/internal/split_short_boundary.h>
 
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
@@ -367,6 +368,12 @@ Fitting_report fit_T_spline(const TriangleMesh& mesh, T_spline_surface<GeomTrait
   const std::string unsupported = unsupported_topology(report.input);
   if(!unsupported.empty())
     return stop(Fitting_report::UNSUPPORTED_INPUT, unsupported);
+  const std::size_t border = internal::border_halfedge_count(mesh);
+  if(report.input.components.front().boundary_loops == 1 && border < internal::rectangle_map_boundary_vertices)
+    return stop(Fitting_report::UNSUPPORTED_INPUT,
+                "the disk's boundary has only " + std::to_string(border) + " vertices and its rectangle map needs " +
+                std::to_string(internal::rectangle_map_boundary_vertices) + ", one per corner: split a boundary edge "
+                "at its midpoint (check_and_repair_mesh() does so), which leaves the geometry as it is");
 
   // The parameterization runs on a Surface_mesh copy; copy_face_graph numbers its vertices in its
   // own order, so `work_vertex` takes a vertex index of `mesh` to the index of its copy.
@@ -454,6 +461,10 @@ Fitting_report fit_T_spline(const TriangleMesh& mesh, T_spline_surface<GeomTrait
     report.notes.push_back("the chart points near the " + std::to_string(fit.eased_zeros) +
                            " zeros of the form were moved radially before the fit, so that the surface has bounded "
                            "derivatives there and the samples are not squeezed (the layout does not change)");
+  if(fit.eased_boundary_vertices > 0)
+    report.notes.push_back("the chart points near " + std::to_string(fit.eased_boundary_vertices) +
+                           " sharp boundary vertices (corners and ears narrower than the chart's angle at them) were "
+                           "moved radially before the fit, so that the samples there are not squeezed");
   report.notes.push_back("fit: " + std::to_string(fit.rounds.size()) + " rounds from " +
                          std::to_string(fit.initial_control_points) + " control points" +
                          (fit.message.empty() ? std::string() : "; " + fit.message));

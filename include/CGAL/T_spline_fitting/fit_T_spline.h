@@ -126,7 +126,8 @@ namespace T_spline_fitting {
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{ease_chart_at_zeros}
 ///     \cgalParamDescription{expert: whether the chart points near every interior EP of valence > 4 (the
-///                           zeros of the form) are moved radially so that the surface has bounded
+///                           zeros of the form), and near every boundary vertex sharper than the chart's
+///                           angle there, are moved radially so that the surface has bounded
 ///                           derivatives there and the samples are not squeezed
 ///                           (internal/ease_chart_at_zeros.h); the layout and the spline space do not change}
 ///     \cgalParamType{`bool`}
@@ -240,9 +241,11 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
   const std::vector<Chart_point>& adjusted_chart = adjusted.changed ? adjusted.chart : chart;
   result.chart_shear = adjusted.shear;
   const bool ease = choose_parameter(get_parameter(np, internal_np::ease_chart_at_zeros), true);
-  const std::vector<Chart_point> eased_chart =
-      ease ? internal::ease_chart_at_zeros(layout, adjusted_chart, &result.eased_zeros) : std::vector<Chart_point>();
-  const std::vector<Chart_point>& layout_chart = ease ? eased_chart : adjusted_chart;
+  std::vector<Chart_point> layout_chart = adjusted_chart;
+  if(ease)
+    layout_chart = internal::ease_chart_at_zeros(layout, adjusted_chart, &result.eased_zeros,
+                                                 internal::boundary_vertex_angles(mesh, vpm, vim),
+                                                 &result.eased_boundary_vertices);
   const double centroid_weight = choose_parameter(get_parameter(np, internal_np::centroid_weight), 0.0);
   internal::Fitting_samples samples =
       internal::make_fitting_samples(mesh, vpm, vim, layout, layout_chart, centroid_weight);
@@ -334,6 +337,13 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
   marking.fraction = fraction;
   double first_score = 0, best_position_score = 0, best_normal_score = 0;
   int stagnant_rounds = 0;
+  // A loop whose control points grow this many times over in measured rounds without lowering
+  // either missed error has run away (folds and distance corrections feeding each other): it
+  // stops early. Rounds judged by the estimate are left out: their best is on another scale than
+  // the measurement's, and the knot's control points grow 3.5 times (813 to 2839) from a best
+  // that the estimate set on the coarse T-mesh, on the way to its best surface.
+  const double max_growth_without_progress = 3;
+  std::size_t control_points_at_progress = 0;
   std::optional<Surface> previous; // the surface before a refinement that did not transfer it
   bool last_fit_failed = false;
   std::optional<Surface> last_fitted; // the surface after the last successful global step
@@ -413,6 +423,8 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
     const bool progress = (position_score > 1 && position_score < 0.98 * best_position_score) ||
                           (normal_score > 1 && normal_score < 0.98 * best_normal_score);
     stagnant_rounds = progress ? 0 : stagnant_rounds + 1;
+    if(progress || round_index == 0)
+      control_points_at_progress = round.control_points;
     best_position_score = std::min(best_position_score, position_score);
     best_normal_score = std::min(best_normal_score, normal_score);
     const double done = first_score > 1 && score > 1 ? std::log(first_score / score) / std::log(first_score) : 1.0;
@@ -437,11 +449,21 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
       estimating = false;
       stagnant_rounds = 0;
       best_position_score = best_normal_score = HUGE_VAL;
+      control_points_at_progress = round.control_points;
     }
     if(stagnant_rounds >= max_stagnant_rounds)
     {
       result.rounds.push_back(round);
       result.message = "neither missed error has decreased in " + std::to_string(max_stagnant_rounds) + " rounds";
+      break;
+    }
+    if(!estimating && stagnant_rounds > 0 &&
+       double(round.control_points) > max_growth_without_progress * double(control_points_at_progress))
+    {
+      result.rounds.push_back(round);
+      result.message = "the control points grew from " + std::to_string(control_points_at_progress) + " to " +
+                       std::to_string(round.control_points) + " in " + std::to_string(stagnant_rounds) +
+                       " rounds without lowering either missed error";
       break;
     }
     if(marked.empty())

@@ -15,6 +15,7 @@
 #include <CGAL/T_spline_fitting/IO/read_polygon_soup.h>
 #include <CGAL/T_spline_fitting/internal/Signed_volume.h>
 #include <CGAL/T_spline_fitting/internal/repair_polygon_soup.h>
+#include <CGAL/T_spline_fitting/internal/split_short_boundary.h>
 
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Surface_mesh/Surface_mesh_fwd.h>
@@ -158,6 +159,8 @@ void compute_topology_facts(const TriangleMesh& tm, Topology_facts& facts,
 }
 
 /// Applies the repair policy (DESIGN section 9) to a polygon soup and builds the triangle mesh.
+/// A disk whose boundary has fewer than 4 vertices gets its longest boundary edges split at their
+/// midpoints (its rectangle map needs one boundary vertex per corner; the geometry does not change).
 /// On success `tm` holds the repaired mesh and `result.facts` what was found and done; otherwise
 /// `result.problem` says what is wrong, where, and what the user can do, and `tm` is left empty.
 ///
@@ -254,6 +257,12 @@ Mesh_check_result check_and_repair_polygon_soup(Polygon_soup soup, TriangleMesh&
   }
 
   compute_topology_facts(tm, facts, CGAL::parameters::vertex_point_map(vpm).geom_traits(gt));
+  if(facts.components.size() == 1 && facts.components.front().genus == 0 && facts.components.front().boundary_loops == 1)
+  {
+    facts.repairs.split_boundary_edges = internal::split_short_disk_boundary(tm, vpm, gt);
+    if(facts.repairs.split_boundary_edges > 0)
+      compute_topology_facts(tm, facts, CGAL::parameters::vertex_point_map(vpm).geom_traits(gt));
+  }
   return result;
 }
 

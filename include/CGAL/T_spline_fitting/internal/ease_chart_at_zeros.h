@@ -11,12 +11,22 @@
 // the gluings; rho stays short of the other layout vertices and of the sides not through the
 // zero, so every rectangle is mapped onto itself and the layout is unchanged (design notes,
 // "Easing the chart at the zeros").
+//
+// The boundary has the same singularity where it is sharp: a boundary vertex whose faces span the
+// angle theta on the surface and the angle phi in the chart (pi on a side, a quarter turn at a
+// rectangle corner) is mapped like w = z^(phi / theta). At a corner of 30 degrees on a rectangle
+// corner, or an ear of 45 degrees on a side, the neighbours come 3 or 4 orders of magnitude closer
+// to it in the chart than on the surface, and the surface cannot reach them. Those vertices get the
+// same radial move, with k = phi / theta, on a half or quarter disk that stays in their rectangle.
 
 #ifndef CGAL_T_SPLINE_FITTING_INTERNAL_EASE_CHART_AT_ZEROS_H
 #define CGAL_T_SPLINE_FITTING_INTERNAL_EASE_CHART_AT_ZEROS_H
 
 #include <CGAL/T_spline_fitting/Chart_point.h>
 #include <CGAL/T_spline_fitting/Rectangle_complex.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
 
 #include <algorithm>
 #include <cmath>
@@ -34,7 +44,8 @@ class Zero_easing_profile
 public:
   explicit Zero_easing_profile(double k) : k_(k), a_(0.5 * k * (k + 1)), b_(1 - k * k), c_(0.5 * k * (k - 1)) {}
   double phi(double s) const { return s >= 1 ? s : std::pow(s, k_) * (a_ + s * (b_ + s * c_)); }
-  /// phi^-1 by bisection (phi increases on [0, 1]: checked for k = 1.25 to 5, valences 5 to 20).
+  /// phi^-1 by bisection. phi increases on [0, 1] for every k > 1: phi'(s) = s^(k-1) q(s) with
+  /// q(1) = 1 and the quadratic q decreasing up to s = (k + 1)^2 / (k (k + 2)) > 1.
   double inverse(double r) const
   {
     if(r >= 1)
@@ -105,44 +116,145 @@ inline std::vector<Eased_zero> zeros_to_ease(const Rectangle_complex& c)
   return zeros;
 }
 
-/// The chart with the points near every zero moved (see the top of this file); `chart` itself
-/// when there is no zero. `eased_zeros`, if given, receives the number of zeros.
+/// A disk of the chart whose points are moved radially: the chart behaves like w = z^power
+/// around its centre, which lies in rectangle `patch`.
+struct Easing_disk
+{
+  std::size_t patch = 0;
+  double x = 0, y = 0, radius = 0;
+  double power = 1;
+};
+
+/// The angle that the faces of every boundary vertex of `mesh` span at it (0 at interior
+/// vertices), indexed by `vim`.
+template <typename TriangleMesh, typename VertexPointMap, typename VertexIndexMap>
+std::vector<double> boundary_vertex_angles(const TriangleMesh& mesh, VertexPointMap vpm, VertexIndexMap vim)
+{
+  std::vector<double> angle(num_vertices(mesh), 0.0);
+  for(auto h : halfedges(mesh))
+  {
+    if(is_border(h, mesh) || !is_border(target(h, mesh), mesh))
+      continue;
+    const auto& o = get(vpm, target(h, mesh));
+    const auto& a = get(vpm, source(h, mesh));
+    const auto& b = get(vpm, target(next(h, mesh), mesh));
+    const double ax = CGAL::to_double(a.x() - o.x()), ay = CGAL::to_double(a.y() - o.y()), az = CGAL::to_double(a.z() - o.z());
+    const double bx = CGAL::to_double(b.x() - o.x()), by = CGAL::to_double(b.y() - o.y()), bz = CGAL::to_double(b.z() - o.z());
+    const double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+    angle[get(vim, target(h, mesh))] += std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
+  }
+  return angle;
+}
+
+/// The smallest power w = z^k at a sharp boundary vertex that is eased: boundary angles above
+/// 120 degrees on a side (60 at a corner) squeeze the chart too little to matter.
+constexpr double min_boundary_easing_power = 1.5;
+
+/// The sharp boundary vertices to ease (see the top of this file). `boundary_angle[i]` is the
+/// angle that the faces of vertex i span on the surface, or 0 if it is not on the boundary.
+/// Each disk stays in the rectangle of its vertex (short of the sides not through it and of the
+/// layout vertices), off the zeros' disks, and apart from the other such disks.
+inline std::vector<Easing_disk> boundary_vertices_to_ease(const Rectangle_complex& c,
+                                                          const std::vector<Chart_point>& chart,
+                                                          const std::vector<double>& boundary_angle,
+                                                          const std::vector<Easing_disk>& zero_disks)
+{
+  const double unit = c.unit(), pi = 3.14159265358979323846;
+  const double touching = 4 * unit; // chart points within a few ticks of a side or vertex lie on it
+  struct Occurrence
+  {
+    double x, y;
+    int corners; // rectangle corners at the layout vertex, or 0 if the vertex has several rectangles
+  };
+  std::vector<std::vector<Occurrence>> occurrences(c.number_of_rectangles());
+  for(const Rectangle_complex::Layout_vertex& v : c.layout_vertices())
+    for(const Rectangle_complex::Incidence& i : v.incidences)
+      occurrences[i.rectangle].push_back(Occurrence{double(i.point[0]) * unit, double(i.point[1]) * unit,
+                                                    v.incidences.size() == 1 ? v.valence : 0});
+  std::vector<Easing_disk> disks;
+  for(std::size_t i = 0; i < chart.size() && i < boundary_angle.size(); ++i)
+  {
+    const Chart_point& p = chart[i];
+    if(!(boundary_angle[i] > 0) || p.patch >= c.number_of_rectangles())
+      continue;
+    double chart_angle = pi; // on a side
+    double radius = HUGE_VAL;
+    for(const Occurrence& o : occurrences[p.patch])
+    {
+      const double d = std::hypot(o.x - p.u, o.y - p.v);
+      if(d <= touching)
+        chart_angle = o.corners * 0.5 * pi; // 0 at a layout vertex shared by rectangles: not eased
+      else
+        radius = std::min(radius, 0.9 * d);
+    }
+    const double power = chart_angle / boundary_angle[i];
+    if(power < min_boundary_easing_power)
+      continue;
+    const double w = double(c.width(p.patch)) * unit, h = double(c.height(p.patch)) * unit;
+    for(double d : {p.u, w - p.u, p.v, h - p.v})
+      if(d > touching)
+        radius = std::min(radius, 0.9 * d);
+    for(const Easing_disk& z : zero_disks)
+      if(z.patch == p.patch)
+        radius = std::min(radius, 0.9 * std::max(0.0, std::hypot(z.x - p.u, z.y - p.v) - z.radius));
+    if(radius < HUGE_VAL && radius > touching)
+      disks.push_back(Easing_disk{p.patch, p.u, p.v, radius, power});
+  }
+  // Sharp vertices next to each other (a ragged rim) share the room between them.
+  for(Easing_disk& a : disks)
+    for(const Easing_disk& b : disks)
+      if(&a != &b && a.patch == b.patch)
+        a.radius = std::min(a.radius, 0.45 * std::hypot(a.x - b.x, a.y - b.y));
+  disks.erase(std::remove_if(disks.begin(), disks.end(), [&](const Easing_disk& d) { return !(d.radius > touching); }),
+              disks.end());
+  return disks;
+}
+
+/// The chart with the points near every zero, and near every sharp boundary vertex when
+/// `boundary_angle` is given (see boundary_vertices_to_ease()), moved (see the top of this file);
+/// `chart` itself when there is nothing to ease. `eased_zeros` and `eased_boundary_vertices`, if
+/// given, receive the counts.
 inline std::vector<Chart_point> ease_chart_at_zeros(const Rectangle_complex& c, const std::vector<Chart_point>& chart,
-                                                    std::size_t* eased_zeros = nullptr)
+                                                    std::size_t* eased_zeros = nullptr,
+                                                    const std::vector<double>& boundary_angle = std::vector<double>(),
+                                                    std::size_t* eased_boundary_vertices = nullptr)
 {
   const std::vector<Eased_zero> zeros = zeros_to_ease(c);
   if(eased_zeros)
     *eased_zeros = zeros.size();
-  if(zeros.empty())
-    return chart;
-  struct Centre
-  {
-    double x, y, radius;
-    const Zero_easing_profile* profile;
-  };
-  std::vector<Zero_easing_profile> profiles;
-  profiles.reserve(zeros.size());
+  std::vector<Easing_disk> disks;
   for(const Eased_zero& z : zeros)
-    profiles.emplace_back(0.25 * z.valence);
-  std::vector<std::vector<Centre>> centres(c.number_of_rectangles());
-  for(std::size_t k = 0; k < zeros.size(); ++k)
-    for(const Rectangle_complex::Incidence& i : c.layout_vertices()[zeros[k].layout_vertex].incidences)
-      centres[i.rectangle].push_back(
-          Centre{double(i.point[0]) * c.unit(), double(i.point[1]) * c.unit(), zeros[k].radius, &profiles[k]});
+    for(const Rectangle_complex::Incidence& i : c.layout_vertices()[z.layout_vertex].incidences)
+      disks.push_back(Easing_disk{i.rectangle, double(i.point[0]) * c.unit(), double(i.point[1]) * c.unit(), z.radius,
+                                  0.25 * z.valence});
+  const std::vector<Easing_disk> sharp = boundary_vertices_to_ease(c, chart, boundary_angle, disks);
+  if(eased_boundary_vertices)
+    *eased_boundary_vertices = sharp.size();
+  disks.insert(disks.end(), sharp.begin(), sharp.end());
+  if(disks.empty())
+    return chart;
+  std::vector<Zero_easing_profile> profiles;
+  profiles.reserve(disks.size());
+  for(const Easing_disk& d : disks)
+    profiles.emplace_back(d.power);
+  std::vector<std::vector<std::size_t>> in_patch(c.number_of_rectangles());
+  for(std::size_t k = 0; k < disks.size(); ++k)
+    in_patch[disks[k].patch].push_back(k);
   std::vector<Chart_point> eased = chart;
   for(Chart_point& p : eased)
   {
-    if(p.patch >= centres.size())
+    if(p.patch >= in_patch.size())
       continue;
-    for(const Centre& z : centres[p.patch])
+    for(std::size_t k : in_patch[p.patch])
     {
+      const Easing_disk& z = disks[k];
       const double dx = p.u - z.x, dy = p.v - z.y, r = std::hypot(dx, dy);
       if(r >= z.radius || r == 0)
         continue;
-      const double scale = z.radius * z.profile->inverse(r / z.radius) / r;
+      const double scale = z.radius * profiles[k].inverse(r / z.radius) / r;
       p.u = z.x + scale * dx;
       p.v = z.y + scale * dy;
-      break; // the disks of different zeros do not overlap
+      break; // the disks do not overlap
     }
   }
   return eased;
