@@ -27,6 +27,10 @@
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/number_utils.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -130,18 +134,18 @@ struct Easing_disk
 template <typename TriangleMesh, typename VertexPointMap, typename VertexIndexMap>
 std::vector<double> boundary_vertex_angles(const TriangleMesh& mesh, VertexPointMap vpm, VertexIndexMap vim)
 {
+  auto point = [&](auto v) {
+    const auto& p = get(vpm, v);
+    return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  };
   std::vector<double> angle(num_vertices(mesh), 0.0);
   for(auto h : halfedges(mesh))
   {
     if(is_border(h, mesh) || !is_border(target(h, mesh), mesh))
       continue;
-    const auto& o = get(vpm, target(h, mesh));
-    const auto& a = get(vpm, source(h, mesh));
-    const auto& b = get(vpm, target(next(h, mesh), mesh));
-    const double ax = CGAL::to_double(a.x() - o.x()), ay = CGAL::to_double(a.y() - o.y()), az = CGAL::to_double(a.z() - o.z());
-    const double bx = CGAL::to_double(b.x() - o.x()), by = CGAL::to_double(b.y() - o.y()), bz = CGAL::to_double(b.z() - o.z());
-    const double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
-    angle[get(vim, target(h, mesh))] += std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
+    const Eigen::Vector3d o = point(target(h, mesh));
+    const Eigen::Vector3d a = point(source(h, mesh)) - o, b = point(target(next(h, mesh), mesh)) - o;
+    angle[get(vim, target(h, mesh))] += std::atan2(a.cross(b).norm(), a.dot(b));
   }
   return angle;
 }
