@@ -149,7 +149,6 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
   result.number_of_surface_samples = closest.size();
   std::unique_ptr<internal::Surface_foot_point_locator> locator;
   Mesh_tree tree;
-
   // The tree of the tessellation is built (sequentially, in CGAL 5.5) while the grid points go to
   // the mesh; then the mesh samples go to the surface. Each sample writes its own slot.
   internal::invoke_both<ConcurrencyTag>(
@@ -163,20 +162,29 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
         tree.insert(faces(mesh).first, faces(mesh).second, mesh, vpm);
         tree.build();
         tree.accelerate_distance_queries();
-        internal::for_each_index<ConcurrencyTag>(closest.size(), [&](std::size_t s) {
-          const Eigen::Vector3d& q = grid.point(s);
-          const auto hit = tree.closest_point_and_primitive(Point_3(q[0], q[1], q[2]));
-          const Eigen::Vector3d c(CGAL::to_double(hit.first.x()), CGAL::to_double(hit.first.y()),
-                                  CGAL::to_double(hit.first.z()));
-          closest[s].distance = (c - q).norm();
-          closest[s].face = get(fim, hit.second);
-          Eigen::Vector3d n, mesh_n;
-          if(!samples.normal_on_face(closest[s].face, c, mesh_n))
-            return;
-          if(grid.normal(s, n))
-            closest[s].normal_error = normal_error(mesh_n, n);
-          if(samples.face_normal(closest[s].face, n))
-            closest[s].facet_deviation = normal_error(mesh_n, n);
+        // A patch's grid points in order, each searched from the closest point of the one before:
+        // the search then starts almost as near as it ends and visits few nodes of the tree; the
+        // result is the same as without a hint.
+        const std::size_t kk = k * k;
+        internal::for_each_index<ConcurrencyTag>(grid.number_of_patches(), [&](std::size_t patch) {
+          typename Mesh_tree::Point_and_primitive_id hit;
+          for(std::size_t s = patch * kk; s < (patch + 1) * kk; ++s)
+          {
+            const Eigen::Vector3d& q = grid.point(s);
+            const Point_3 query(q[0], q[1], q[2]);
+            hit = s == patch * kk ? tree.closest_point_and_primitive(query) : tree.closest_point_and_primitive(query, hit);
+            const Eigen::Vector3d c(CGAL::to_double(hit.first.x()), CGAL::to_double(hit.first.y()),
+                                    CGAL::to_double(hit.first.z()));
+            closest[s].distance = (c - q).norm();
+            closest[s].face = get(fim, hit.second);
+            Eigen::Vector3d n, mesh_n;
+            if(!samples.normal_on_face(closest[s].face, c, mesh_n))
+              continue;
+            if(grid.normal(s, n))
+              closest[s].normal_error = normal_error(mesh_n, n);
+            if(samples.face_normal(closest[s].face, n))
+              closest[s].facet_deviation = normal_error(mesh_n, n);
+          }
         });
       });
   if(has_surface)
@@ -289,8 +297,10 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
     Eigen::Vector3d point = Eigen::Vector3d::Zero();
   };
   std::vector<Farthest> farthest(surface.faces.size());
-  auto distance_to_mesh = [&](const Eigen::Vector3d& q) {
-    return std::sqrt(CGAL::to_double(tree.squared_distance(Point_3(q[0], q[1], q[2]))));
+  typedef typename Geom_traits::Triangle_3 Triangle_3;
+  auto triangle = [&](typename boost::graph_traits<TriangleMesh>::face_descriptor face) {
+    const auto h = halfedge(face, mesh);
+    return Triangle_3(get(vpm, source(h, mesh)), get(vpm, target(h, mesh)), get(vpm, target(next(h, mesh), mesh)));
   };
   const double largest_on_grid = worst_closest < closest.size() ? closest[worst_closest].distance : infinity;
   const double climb_from = 0.5 * largest_on_grid, densify_from = 0.75 * largest_on_grid;
@@ -306,10 +316,20 @@ Fitting_error measure_fitting_error(const TriangleMesh& mesh, const IO::Bezier_p
     f.point = grid.point(s);
     if(!has_mesh || !(f.distance >= climb_from))
       return;
+    // The closest mesh point of the last point searched for: it starts the next search (which
+    // is then shorter), and the distance to its face bounds the next distance from above.
+    typename Mesh_tree::Point_and_primitive_id hint =
+        tree.closest_point_and_primitive(Point_3(f.point[0], f.point[1], f.point[2]));
+    Triangle_3 hint_face = triangle(hint.second);
     // Whether (u, v) is farther from the mesh than the farthest point so far (which it becomes).
     auto farther = [&](double u, double v) {
       const Eigen::Vector3d q = evaluate(p, u, v).point;
-      const double d = distance_to_mesh(q);
+      const Point_3 query(q[0], q[1], q[2]);
+      if(!(std::sqrt(CGAL::to_double(CGAL::squared_distance(query, hint_face))) > f.distance))
+        return false; // no farther from the mesh than from that face
+      hint = tree.closest_point_and_primitive(query, hint);
+      hint_face = triangle(hint.second);
+      const double d = std::sqrt(CGAL::to_double(CGAL::squared_distance(query, hint.first)));
       if(!(d > f.distance))
         return false;
       f = Farthest{u, v, d, q};
