@@ -259,6 +259,39 @@ void BM_TSpline_Refine_One_Cell(benchmark::State& state)
   state.counters["control_points"] = double(f.surface.number_of_control_points());
 }
 
+// Refinements graded toward the centre, as the fit makes them around a feature: six rounds,
+// each splitting the cells within a radius that halves every round. The closure of each has many
+// passes (the T-junctions of the finer cells are extended bay by bay).
+void BM_TMesh_Refine_Graded(benchmark::State& state)
+{
+  const Fixture& f = fixture(int(state.range(0)));
+  const double centre = 0.5 * double(cell) * f.n;
+  std::size_t passes = 0, cells = 0;
+  for(auto _ : state)
+  {
+    state.PauseTiming();
+    TSF::T_mesh mesh = f.surface.mesh();
+    state.ResumeTiming();
+    passes = 0;
+    for(int round = 0; round < 6; ++round)
+    {
+      const double radius = centre / double(2 << round);
+      std::vector<std::size_t> near;
+      for(std::size_t c : mesh.cells())
+      {
+        const TSF::T_mesh::Box& b = mesh.cell(c).box;
+        if(std::hypot(0.5 * double(b.x0 + b.x1) - centre, 0.5 * double(b.y0 + b.y1) - centre) < radius)
+          near.push_back(c);
+      }
+      passes += mesh.refine(near).closure_passes;
+    }
+    cells = mesh.number_of_cells();
+    benchmark::DoNotOptimize(mesh);
+  }
+  state.counters["closure_passes"] = double(passes);
+  state.counters["cells"] = double(cells);
+}
+
 } // namespace
 
 BENCHMARK(BM_TSpline_Evaluate)->Arg(1000)->Arg(10000)->Arg(100000);
@@ -267,5 +300,6 @@ BENCHMARK(BM_TSpline_Extraction)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(bench
 BENCHMARK(BM_TensorBSpline_Extraction)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TMesh_Update)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TSpline_Refine_One_Cell)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_TMesh_Refine_Graded)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 BENCHMARK_MAIN();

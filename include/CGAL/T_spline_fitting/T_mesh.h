@@ -518,18 +518,37 @@ private:
   }
 
   void build_tree(std::size_t r, const std::vector<Length>& xs, const std::vector<Length>& ys);
+  // The T-junctions at one vertex and their extensions, with the cells their marches read: the
+  // closure of a refinement looks at them again only when one of those cells was split.
+  struct Vertex_junctions
+  {
+    std::vector<std::size_t> cells_read;     ///< the cells on both sides of every march step
+    std::vector<T_junction> t_junctions;     ///< the vertex's own T-junction first (if any), then crease ends
+    std::vector<Extension_segment> segments; ///< t_junction indexes t_junctions
+  };
+  typedef std::unordered_map<Point_key, Vertex_junctions, internal::Point_key_hash> Junction_map; ///< vertices with T-junctions
+  typedef std::unordered_map<std::size_t, std::vector<Point_key>> Junction_readers; ///< cell -> vertices whose marches read it
+
   void compute_vertices();
+  bool is_interior_regular(const Point_key& k) const;
   void compute_extensions();
+  std::array<Point_key, 4> corner_keys(const Walker& w, std::size_t c) const;
+  void find_t_junctions(const Walker& w, const Point_key& k, bool interior_regular, Vertex_junctions& out,
+                        std::vector<std::array<std::vector<Length>, 2>>* chords) const;
+  void append_t_junctions(const Vertex_junctions& found, std::size_t vertex, bool crease_ends);
+  void refresh_t_junctions(const Walker& w, Junction_map& junctions, Junction_readers& readers,
+                           const std::vector<std::size_t>& just_split, std::size_t& cells_seen);
   void compute_pieces();
   void compute_elements();
-  void record_extension(const Walker& w, const Walker::Step& s, std::size_t t, bool face);
+  void record_extension(const Walker& w, const Walker::Step& s, std::size_t t, bool face, Vertex_junctions& out,
+                        std::vector<std::array<std::vector<Length>, 2>>* chords) const;
   Check_result develop(Piece& p, std::vector<Sheet>& out) const;
   std::vector<std::pair<std::size_t, std::size_t>> extension_conflicts() const;
   typedef std::tuple<std::size_t, int, Length> Split; // cell, axis, coordinate
   std::set<std::size_t> cells_next_to(const std::vector<std::size_t>& cells) const;
   std::vector<std::size_t> pieces_on_old_cells(const std::set<std::size_t>& old_cells) const;
-  bool nesting_fix(const Piece& old_piece, Split& split) const;
-  bool rule_2_fix(std::size_t c, Split& split) const;
+  bool nesting_fix(const Piece& old_piece, Split& split, std::vector<std::size_t>& cells_read) const;
+  bool rule_2_fix(std::size_t c, Split& split, std::vector<std::size_t>& cells_read) const;
   void invalidate_cache_around(const std::vector<std::size_t>& split_old_cells);
   bool is_crease_end(std::size_t r, const Lattice_point& p) const
   {
@@ -747,10 +766,8 @@ inline void T_mesh::compute_vertices()
     if(!cells_[c].alive)
       continue;
     alive_cells_.push_back(c);
-    const Box& b = cells_[c].box;
-    for(const Lattice_point& p : {Lattice_point{b.x0, b.y0}, Lattice_point{b.x1, b.y0}, Lattice_point{b.x0, b.y1},
-                                  Lattice_point{b.x1, b.y1}})
-      keys.push_back(w.canonical(cells_[c].rectangle, p));
+    for(const Point_key& k : corner_keys(w, c))
+      keys.push_back(k);
   }
   {
     std::unordered_set<Point_key, internal::Point_key_hash> unique(keys.begin(), keys.end());
@@ -762,27 +779,29 @@ inline void T_mesh::compute_vertices()
   vertices_.reserve(keys.size());
   for(const Point_key& k : keys)
   {
-    Vertex v;
-    v.point = k;
-    const Lattice_point p{k.x, k.y};
-    const Length wd = complex_.width(k.rectangle), ht = complex_.height(k.rectangle);
-    if(p[0] > 0 && p[0] < wd && p[1] > 0 && p[1] < ht)
-      v.interior_regular = true;
-    else if(std::optional<std::size_t> lv = complex_.layout_vertex_at(k.rectangle, p))
-    {
-      const Rectangle_complex::Layout_vertex& l = complex_.layout_vertices()[*lv];
-      v.interior_regular = !l.on_boundary && l.valence == 4;
-    }
-    else
-      v.interior_regular = w.side_segment_at(k.rectangle, p).glued;
     vertex_index_.emplace(k, vertices_.size());
-    vertices_.push_back(v);
+    vertices_.push_back(Vertex{k, is_interior_regular(k)});
   }
 }
 
-inline void T_mesh::record_extension(const Walker& w, const Walker::Step& s, std::size_t t, bool face)
+inline bool T_mesh::is_interior_regular(const Point_key& k) const
+{
+  const Lattice_point p{k.x, k.y};
+  if(p[0] > 0 && p[0] < complex_.width(k.rectangle) && p[1] > 0 && p[1] < complex_.height(k.rectangle))
+    return true;
+  if(std::optional<std::size_t> lv = complex_.layout_vertex_at(k.rectangle, p))
+  {
+    const Rectangle_complex::Layout_vertex& l = complex_.layout_vertices()[*lv];
+    return !l.on_boundary && l.valence == 4;
+  }
+  return internal::side_segment_through(complex_, k.rectangle, p).glued;
+}
+
+inline void T_mesh::record_extension(const Walker& w, const Walker::Step& s, std::size_t t, bool face,
+                                     Vertex_junctions& out, std::vector<std::array<std::vector<Length>, 2>>* chords) const
 {
   typedef Rectangle_complex RC;
+  s.add_cells_to(out.cells_read);
   const int axis = s.d[0] != 0 ? 0 : 1;
   const Lattice_point q = internal::advance(s.from, s.d, s.length);
   Extension_segment e;
@@ -793,7 +812,7 @@ inline void T_mesh::record_extension(const Walker& w, const Walker::Step& s, std
   e.hi = std::max(s.from[axis], q[axis]);
   e.t_junction = t;
   e.face = face;
-  extensions_.push_back(e);
+  out.segments.push_back(e);
   // On a rectangle side: also in the glued charts, so that intersections are found per chart.
   const Length end = axis == 0 ? w.height(s.rectangle) : w.width(s.rectangle);
   if(e.coordinate == 0 || e.coordinate == end)
@@ -815,30 +834,45 @@ inline void T_mesh::record_extension(const Walker& w, const Walker::Step& s, std
       m.coordinate = a[1 - m.axis];
       m.lo = std::min(a[m.axis], b[m.axis]);
       m.hi = std::max(a[m.axis], b[m.axis]);
-      extensions_.push_back(m);
+      out.segments.push_back(m);
     }
   }
   // A face extension through the inside of a cell cuts it into Bezier elements.
-  if(face && s.a.ok && s.b.ok && s.a.cell == s.b.cell)
+  if(chords && face && s.a.ok && s.b.ok && s.a.cell == s.b.cell)
   {
     const int cell_axis = s.a.d[0] != 0 ? 0 : 1;
-    chords_[s.a.cell][std::size_t(cell_axis)].push_back(s.a.p[1 - cell_axis]);
+    (*chords)[s.a.cell][std::size_t(cell_axis)].push_back(s.a.p[1 - cell_axis]);
   }
 }
 
-inline void T_mesh::compute_extensions()
+inline std::array<T_mesh::Point_key, 4> T_mesh::corner_keys(const Walker& w, std::size_t c) const
 {
-  const Walker w = walker();
-  t_junctions_.clear();
-  extensions_.clear();
-  chords_.assign(cells_.size(), std::array<std::vector<Length>, 2>());
+  const Box& b = cells_[c].box;
+  const std::size_t r = cells_[c].rectangle;
+  return {{w.canonical(r, {b.x0, b.y0}), w.canonical(r, {b.x1, b.y0}), w.canonical(r, {b.x0, b.y1}),
+           w.canonical(r, {b.x1, b.y1})}};
+}
+
+inline void T_mesh::find_t_junctions(const Walker& w, const Point_key& k, bool interior_regular, Vertex_junctions& out,
+                                     std::vector<std::array<std::vector<Length>, 2>>* chords) const
+{
+  out.cells_read.clear();
+  out.t_junctions.clear();
+  out.segments.clear();
+  // A face extension runs two bays into the missing edge's direction, an edge extension one bay
+  // the other way.
+  auto extend = [&](std::size_t r, const Lattice_point& p, const Direction& d) {
+    const std::size_t t = out.t_junctions.size() - 1;
+    w.march(r, p, d, 2, std::numeric_limits<Length>::max() / 4,
+            [&](const Walker::Step& s) { record_extension(w, s, t, true, out, chords); });
+    w.march(r, p, Direction{-d[0], -d[1]}, 1, std::numeric_limits<Length>::max() / 4,
+            [&](const Walker::Step& s) { record_extension(w, s, t, false, out, chords); });
+  };
   static const Direction directions[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
-  for(std::size_t v = 0; v < vertices_.size(); ++v)
+  const std::size_t r = k.rectangle;
+  const Lattice_point p{k.x, k.y};
+  if(interior_regular)
   {
-    if(!vertices_[v].interior_regular)
-      continue;
-    const std::size_t r = vertices_[v].point.rectangle;
-    const Lattice_point p{vertices_[v].point.x, vertices_[v].point.y};
     // The cells in the four quadrants; an edge runs between two neighbouring ones that differ.
     std::size_t q[4];
     static const Direction quadrant[4] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
@@ -856,50 +890,127 @@ inline void T_mesh::compute_extensions()
       else
         missing = i;
     }
-    if(edges != 3)
-      continue;
-    const std::size_t t = t_junctions_.size();
-    t_junctions_.push_back(T_junction{v, r, p, directions[missing]});
-    const Direction d = directions[missing];
-    w.march(r, p, d, 2, std::numeric_limits<Length>::max() / 4,
-            [&](const Walker::Step& s) { record_extension(w, s, t, true); });
-    w.march(r, p, Direction{-d[0], -d[1]}, 1, std::numeric_limits<Length>::max() / 4,
-            [&](const Walker::Step& s) { record_extension(w, s, t, false); });
+    if(edges == 3)
+    {
+      out.t_junctions.push_back(T_junction{none, r, p, directions[missing]});
+      extend(r, p, directions[missing]);
+      return;
+    }
   }
   // Crease ends (Rectangle_complex::Layout_vertex::crease_end): the extra lines of the crease end
   // at the point, their missing edge runs into the rectangle whose side carries the point.
-  std::vector<bool> is_t_junction(vertices_.size(), false);
-  for(const T_junction& t : t_junctions_)
-    is_t_junction[t.vertex] = true;
+  const std::optional<std::size_t> lv = complex_.layout_vertex_at(r, p);
+  if(!lv || !complex_.layout_vertices()[*lv].crease_end)
+    return;
+  for(const Rectangle_complex::Incidence& inc : complex_.layout_vertices()[*lv].incidences)
+  {
+    const Length wd = complex_.width(inc.rectangle), ht = complex_.height(inc.rectangle);
+    const bool on_x = inc.point[0] == 0 || inc.point[0] == wd, on_y = inc.point[1] == 0 || inc.point[1] == ht;
+    if(on_x == on_y)
+      continue; // a corner
+    const Direction d = on_x ? Direction{inc.point[0] == 0 ? 1 : -1, 0} : Direction{0, inc.point[1] == 0 ? 1 : -1};
+    T_junction tj{none, inc.rectangle, inc.point, d};
+    tj.crease_end = true;
+    out.t_junctions.push_back(tj);
+    extend(inc.rectangle, inc.point, d);
+  }
+}
+
+inline void T_mesh::append_t_junctions(const Vertex_junctions& found, std::size_t vertex, bool crease_ends)
+{
+  for(std::size_t i = 0; i < found.t_junctions.size(); ++i)
+  {
+    if(found.t_junctions[i].crease_end != crease_ends)
+      continue;
+    const std::size_t t = t_junctions_.size();
+    t_junctions_.push_back(found.t_junctions[i]);
+    t_junctions_.back().vertex = vertex;
+    for(const Extension_segment& s : found.segments)
+      if(s.t_junction == i)
+      {
+        extensions_.push_back(s);
+        extensions_.back().t_junction = t;
+      }
+  }
+}
+
+inline void T_mesh::compute_extensions()
+{
+  const Walker w = walker();
+  t_junctions_.clear();
+  extensions_.clear();
+  chords_.assign(cells_.size(), std::array<std::vector<Length>, 2>());
+  // The vertices' own T-junctions first, then the crease ends.
+  std::vector<std::pair<std::size_t, Vertex_junctions>> crease_ends;
+  Vertex_junctions found;
   for(std::size_t v = 0; v < vertices_.size(); ++v)
   {
-    const Point_key& k = vertices_[v].point;
-    const std::optional<std::size_t> lv = complex_.layout_vertex_at(k.rectangle, Lattice_point{k.x, k.y});
-    if(is_t_junction[v] || !lv || !complex_.layout_vertices()[*lv].crease_end)
-      continue;
-    for(const Rectangle_complex::Incidence& inc : complex_.layout_vertices()[*lv].incidences)
-    {
-      const Length wd = complex_.width(inc.rectangle), ht = complex_.height(inc.rectangle);
-      const bool on_x = inc.point[0] == 0 || inc.point[0] == wd, on_y = inc.point[1] == 0 || inc.point[1] == ht;
-      if(on_x == on_y)
-        continue; // a corner
-      const Direction d = on_x ? Direction{inc.point[0] == 0 ? 1 : -1, 0} : Direction{0, inc.point[1] == 0 ? 1 : -1};
-      const std::size_t t = t_junctions_.size();
-      T_junction tj{v, inc.rectangle, inc.point, d};
-      tj.crease_end = true;
-      t_junctions_.push_back(tj);
-      w.march(inc.rectangle, inc.point, d, 2, std::numeric_limits<Length>::max() / 4,
-              [&](const Walker::Step& s) { record_extension(w, s, t, true); });
-      w.march(inc.rectangle, inc.point, Direction{-d[0], -d[1]}, 1, std::numeric_limits<Length>::max() / 4,
-              [&](const Walker::Step& s) { record_extension(w, s, t, false); });
-    }
+    find_t_junctions(w, vertices_[v].point, vertices_[v].interior_regular, found, &chords_);
+    append_t_junctions(found, v, false);
+    if(!found.t_junctions.empty() && found.t_junctions.back().crease_end)
+      crease_ends.emplace_back(v, found);
   }
+  for(const auto& c : crease_ends)
+    append_t_junctions(c.second, c.first, true);
   for(std::array<std::vector<Length>, 2>& c : chords_)
     for(std::vector<Length>& v : c)
     {
       std::sort(v.begin(), v.end());
       v.erase(std::unique(v.begin(), v.end()), v.end());
     }
+}
+
+inline void T_mesh::refresh_t_junctions(const Walker& w, Junction_map& junctions, Junction_readers& readers,
+                                        const std::vector<std::size_t>& just_split, std::size_t& cells_seen)
+{
+  // A split adds edges only at the ends of its line, which are corners of the two new cells: only
+  // there can a vertex become or stop being a T-junction. Extensions change where their marches
+  // read a cell that is split now. The first pass looks at every vertex.
+  const bool first = cells_seen == 0;
+  if(first)
+    vertex_index_.clear();
+  std::vector<Point_key> look;
+  for(std::size_t c = first ? 0 : cells_seen; c < cells_.size(); ++c)
+  {
+    if(first && !cells_[c].alive)
+      continue;
+    // nesting_fix asks whether a point is a vertex: the closure keeps the set of vertices only.
+    for(const Point_key& k : corner_keys(w, c))
+      if(vertex_index_.emplace(k, none).second || !first)
+        look.push_back(k);
+  }
+  cells_seen = cells_.size();
+  for(std::size_t c : just_split)
+  {
+    auto it = readers.find(c);
+    if(it == readers.end())
+      continue;
+    look.insert(look.end(), it->second.begin(), it->second.end());
+    readers.erase(it);
+  }
+  if(!first)
+  {
+    std::sort(look.begin(), look.end());
+    look.erase(std::unique(look.begin(), look.end()), look.end());
+  }
+  Vertex_junctions found;
+  for(const Point_key& k : look)
+  {
+    find_t_junctions(w, k, is_interior_regular(k), found, nullptr);
+    if(found.t_junctions.empty())
+    {
+      junctions.erase(k);
+      continue;
+    }
+    for(std::size_t c : found.cells_read)
+      readers[c].push_back(k);
+    junctions[k] = found;
+  }
+  t_junctions_.clear();
+  extensions_.clear();
+  for(bool crease_ends : {false, true})
+    for(const auto& entry : junctions)
+      append_t_junctions(entry.second, none, crease_ends);
 }
 
 struct T_mesh::Quadrant
@@ -1518,8 +1629,10 @@ inline void T_mesh::invalidate_cache_around(const std::vector<std::size_t>& spli
 // that the current mesh shows along the rays of its anchor, recursively, until each child is a
 // blending function of the mesh (same anchor, same knots). Where a child has a knot the mesh
 // lacks, or its anchor is no vertex, returns the split that adds it.
-inline bool T_mesh::nesting_fix(const Piece& old_piece, Split& split) const
+inline bool T_mesh::nesting_fix(const Piece& old_piece, Split& split, std::vector<std::size_t>& cells_read) const
 {
+  cells_read.clear();
+  auto read = [&](const Walker::Step& st) { st.add_cells_to(cells_read); };
   const Walker w = walker();
   typedef std::array<std::array<Length, 5>, 2> Knots;
   std::vector<Knots> work{old_piece.knots};
@@ -1563,7 +1676,7 @@ inline bool T_mesh::nesting_fix(const Piece& old_piece, Split& split) const
         Direction e{0, 0};
         e[std::size_t(a)] = side.first;
         const Direction d = sheet->map.rotate(e);
-        const Walker::March_result m = w.march(r, q, d, 2);
+        const Walker::March_result m = w.march(r, q, d, 2, std::numeric_limits<Length>::max() / 4, read);
         for(std::size_t i = 0; i < side.second.size(); ++i)
         {
           const Length want = side.second[i], have = m.hits[i];
@@ -1640,16 +1753,18 @@ inline bool T_mesh::nesting_fix(const Piece& old_piece, Split& split) const
 }
 
 // Rule 2: T-junctions on opposite sides of cell c at the same coordinate are joined.
-inline bool T_mesh::rule_2_fix(std::size_t c, Split& split) const
+inline bool T_mesh::rule_2_fix(std::size_t c, Split& split, std::vector<std::size_t>& cells_read) const
 {
   const Walker w = walker();
   const Box& b = cells_[c].box;
   const std::size_t r = cells_[c].rectangle;
+  cells_read.clear();
   auto positions = [&](const Lattice_point& start, const Direction& d, Length len) {
     std::set<Length> result;
     Length pos = 0;
     const int axis = d[0] != 0 ? 0 : 1;
     w.walk(r, start, d, len, [&](const Walker::Step& st) {
+      st.add_cells_to(cells_read);
       pos += st.length;
       if(pos < len)
         result.insert(start[std::size_t(axis)] + d[std::size_t(axis)] * pos);
@@ -1692,6 +1807,31 @@ inline T_mesh::Refinement_report T_mesh::refine(const std::vector<std::size_t>& 
       ++report.refused;
   }
   const Walker w = walker();
+  // The closure repeats its checks every pass, but a check's result holds while none of the cells
+  // it read is split: T-junctions and extensions per vertex (refresh_t_junctions), the cells
+  // around a cell, rule 2 per cell, nesting per old piece.
+  Junction_map junctions;
+  Junction_readers readers;
+  std::vector<std::size_t> just_split;
+  std::size_t cells_seen = 0;
+  std::unordered_map<std::size_t, std::vector<std::size_t>> around, rule_2_holds, nested;
+  auto unsplit = [&](const std::vector<std::size_t>& read) {
+    return std::all_of(read.begin(), read.end(), [&](std::size_t c) { return cells_[c].alive; });
+  };
+  auto cells_around = [&](const std::vector<std::size_t>& cells) {
+    std::set<std::size_t> result;
+    for(std::size_t c : cells)
+    {
+      auto it = around.find(c);
+      if(it == around.end() || !unsplit(it->second))
+      {
+        const std::set<std::size_t> next = cells_next_to({c});
+        it = around.insert_or_assign(c, std::vector<std::size_t>(next.begin(), next.end())).first;
+      }
+      result.insert(it->second.begin(), it->second.end());
+    }
+    return result;
+  };
   auto split_old_cells = [&]() {
     std::vector<std::size_t> v;
     for(std::size_t c : alive_before)
@@ -1713,8 +1853,8 @@ inline T_mesh::Refinement_report T_mesh::refine(const std::vector<std::size_t>& 
                        "at a time, away from such seams" + counts;
       return report;
     }
-    compute_vertices();
-    compute_extensions();
+    refresh_t_junctions(w, junctions, readers, just_split, cells_seen);
+    just_split.clear();
     std::vector<Split> splits;
     // Analysis-suitability: extend one T-junction of every crossing pair by one bay.
     std::set<std::size_t> chosen;
@@ -1746,11 +1886,17 @@ inline T_mesh::Refinement_report T_mesh::refine(const std::vector<std::size_t>& 
       for(std::size_t c = old_count; c < cells_.size(); ++c)
         if(cells_[c].alive)
           fresh.push_back(c);
-      for(std::size_t c : cells_next_to(fresh))
+      for(std::size_t c : cells_around(fresh))
       {
+        auto known = rule_2_holds.find(c);
+        if(!cells_[c].alive || (known != rule_2_holds.end() && unsplit(known->second)))
+          continue;
         Split s;
-        if(cells_[c].alive && rule_2_fix(c, s))
+        std::vector<std::size_t> cells_read;
+        if(rule_2_fix(c, s, cells_read))
           splits.push_back(s);
+        else
+          rule_2_holds[c] = std::move(cells_read);
       }
     }
     if(splits.empty())
@@ -1758,14 +1904,21 @@ inline T_mesh::Refinement_report T_mesh::refine(const std::vector<std::size_t>& 
       // Nesting: every old blending function near the refined cells is a sum of new ones.
       std::set<std::size_t> old_cells;
       const std::vector<std::size_t> split_old = split_old_cells();
-      for(std::size_t c : cells_next_to(split_old))
+      for(std::size_t c : cells_around(split_old))
         old_cells.insert(old_ancestor(c));
       old_cells.insert(split_old.begin(), split_old.end());
       for(std::size_t p : pieces_on_old_cells(old_cells))
       {
+        // A piece that was nested stays so while the cells along its rays are not split.
+        auto known = nested.find(p);
+        if(known != nested.end() && unsplit(known->second))
+          continue;
         Split s;
-        if(nesting_fix(pieces_[p], s))
+        std::vector<std::size_t> cells_read;
+        if(nesting_fix(pieces_[p], s, cells_read))
           splits.push_back(s);
+        else
+          nested[p] = std::move(cells_read);
       }
     }
     if(splits.empty())
@@ -1777,7 +1930,10 @@ inline T_mesh::Refinement_report T_mesh::refine(const std::vector<std::size_t>& 
                  splits.end());
     for(const Split& s : splits)
       if(split_cell_raw(std::get<0>(s), std::get<1>(s), std::get<2>(s)))
+      {
         ++report.closure_splits;
+        just_split.push_back(std::get<0>(s));
+      }
   }
   invalidate_cache_around(split_old_cells());
   update();

@@ -147,6 +147,13 @@ public:
     Length length;
     Direction d;
     Probe a, b;
+    /// Appends the cells on the two sides (what the step was read from).
+    void add_cells_to(std::vector<std::size_t>& cells) const
+    {
+      for(const Probe* p : {&a, &b})
+        if(p->ok)
+          cells.push_back(p->cell);
+    }
   };
 
   struct March_result
