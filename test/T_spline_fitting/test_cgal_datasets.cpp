@@ -1,7 +1,9 @@
 // Every mesh of CGAL's own datasets (Debian libcgal-demo): the checks end with a valid repaired
 // mesh or a refusal with a message, never a crash; a few well-known models have known topology.
+// elk, a coarse genus-1 mesh whose fit runs away, stops soon after its best surface.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/T_spline_fitting/convert_mesh.h>
 #include <CGAL/T_spline_fitting/mesh_checks.h>
 
 #include "test_support.h"
@@ -77,4 +79,38 @@ TEST(CgalDatasets, EveryMeshIsRepairedOrRefusedWithAMessage)
   }
   std::cout << "CGAL datasets: " << accepted << " accepted, " << refused << " refused\n";
   EXPECT_GE(accepted, names.size() - 5) << "nearly all of CGAL's meshes are usable surfaces";
+}
+
+// elk at 0.2% / 0.1 is best in its first measured round (6571 control points, 1.3%); after it,
+// the measured distance grows to 3% to 28% while the control points double. The loop stops once
+// the distance has stayed above twice its best for three measured rounds (at 20569 control
+// points, about 30 s), not after refining to 77680 (about 130 s), and keeps the best surface.
+TEST(CgalDatasets, ElksRunawayFitStopsSoonAndKeepsItsBestSurface)
+{
+  if(!tsf_test::file_exists(TSF_CGAL_DATA_ARCHIVE))
+    GTEST_SKIP() << "CGAL's data archive is absent (install libcgal-demo)";
+  const std::string dir = tsf_test::scratch_dir();
+  ASSERT_EQ(std::system(("tar -xzf '" + std::string(TSF_CGAL_DATA_ARCHIVE) + "' -C '" + dir + "' data/meshes/elk.off").c_str()), 0);
+  Mesh m;
+  ASSERT_TRUE(TSF::read_and_check_mesh(dir + "/data/meshes/elk.off", m).is_valid());
+  TSF::T_spline_surface<K> surface;
+  const TSF::Fitting_report r = TSF::fit_T_spline(m, surface, TSF::parameters::position_tolerance(0.002));
+  ASSERT_TRUE(r.result.has_value()) << r.message;
+  EXPECT_FALSE(r.result->converged);
+  EXPECT_NE(r.message.find("stayed above 2 times its best"), std::string::npos) << r.message;
+  std::size_t most = 0;
+  double best = HUGE_VAL;
+  std::size_t best_control_points = 0;
+  for(const TSF::Fitting_round& round : r.rounds)
+  {
+    most = std::max(most, round.control_points);
+    if(round.measured && round.position_error < best)
+    {
+      best = round.position_error;
+      best_control_points = round.control_points;
+    }
+  }
+  EXPECT_LT(most, 30000u) << "the loop refined on after it ran away";
+  EXPECT_EQ(r.result->control_points, best_control_points) << "the surface kept is the best measured one";
+  EXPECT_NEAR(std::max(r.result->max_distance_mesh_to_surface, r.result->max_distance_surface_to_mesh), best, 1e-12);
 }

@@ -37,8 +37,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <iomanip>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -344,6 +346,14 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
   // that the estimate set on the coarse T-mesh, on the way to its best surface.
   const double max_growth_without_progress = 3;
   std::size_t control_points_at_progress = 0;
+  // A loop whose measured distance stays more than twice its best for three measured rounds has
+  // run away too (elk: 1.3% at its best, then 3.0%, 5.1% and 3.9% while the control points
+  // tripled). Over the nine meshes of the list at 0.2% and 0.1%, no measured round is more than
+  // 1.9 times the best before it.
+  const double runaway_distance_factor = 2;
+  const int max_runaway_rounds = 3;
+  double best_measured_distance = HUGE_VAL;
+  int runaway_rounds = 0;
   std::optional<Surface> previous; // the surface before a refinement that did not transfer it
   bool last_fit_failed = false;
   std::optional<Surface> last_fitted; // the surface after the last successful global step
@@ -455,6 +465,22 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
     {
       result.rounds.push_back(round);
       result.message = "neither missed error has decreased in " + std::to_string(max_stagnant_rounds) + " rounds";
+      break;
+    }
+    if(round.measured)
+    {
+      runaway_rounds = round.position_error > runaway_distance_factor * best_measured_distance ? runaway_rounds + 1 : 0;
+      best_measured_distance = std::min(best_measured_distance, round.position_error);
+    }
+    if(runaway_rounds >= max_runaway_rounds)
+    {
+      result.rounds.push_back(round);
+      std::ostringstream message;
+      message << std::setprecision(3) << "the measured distance stayed above " << runaway_distance_factor
+              << " times its best ("
+              << 100 * best_measured_distance << "% of the diagonal) for " << max_runaway_rounds
+              << " measured rounds while the control points grew to " << round.control_points;
+      result.message = message.str();
       break;
     }
     if(!estimating && stagnant_rounds > 0 &&
