@@ -1,6 +1,7 @@
 // Every mesh of CGAL's own datasets (Debian libcgal-demo): the checks end with a valid repaired
 // mesh or a refusal with a message, never a crash; a few well-known models have known topology.
-// elk, a coarse genus-1 mesh whose fit runs away, stops soon after its best surface.
+// elk, a coarse genus-1 mesh whose fit runs away, stops soon after its best surface; cheese, of
+// genus 133, is refused with a message instead of hanging in the choice of its form.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/T_spline_fitting/convert_mesh.h>
@@ -113,4 +114,23 @@ TEST(CgalDatasets, ElksRunawayFitStopsSoonAndKeepsItsBestSurface)
   EXPECT_LT(most, 30000u) << "the loop refined on after it ran away";
   EXPECT_EQ(r.result->control_points, best_control_points) << "the surface kept is the best measured one";
   EXPECT_NEAR(std::max(r.result->max_distance_mesh_to_surface, r.result->max_distance_surface_to_mesh), best, 1e-12);
+}
+
+// cheese.off has genus 133: the choice of the form reduces a lattice of dimension 266, which took
+// more than 300 s before the reduction updated its Gram-Schmidt data incrementally (about 4 s now).
+// None of its candidate forms is admissible, and the conversion says so.
+TEST(CgalDatasets, CheeseOfGenus133IsRefusedWithAMessage)
+{
+  if(!tsf_test::file_exists(TSF_CGAL_DATA_ARCHIVE))
+    GTEST_SKIP() << "CGAL's data archive is absent (install libcgal-demo)";
+  const std::string dir = tsf_test::scratch_dir();
+  ASSERT_EQ(std::system(("tar -xzf '" + std::string(TSF_CGAL_DATA_ARCHIVE) + "' -C '" + dir + "' data/meshes/cheese.off").c_str()), 0);
+  Mesh m;
+  const TSF::Mesh_check_result checked = TSF::read_and_check_mesh(dir + "/data/meshes/cheese.off", m);
+  ASSERT_TRUE(checked.is_valid());
+  EXPECT_EQ(checked.facts.components.front().genus, 133);
+  TSF::T_spline_surface<K> surface;
+  const TSF::Fitting_report r = TSF::fit_T_spline(m, surface, TSF::parameters::position_tolerance(0.002));
+  EXPECT_FALSE(r.result.has_value());
+  EXPECT_NE(r.message.find("no conformal layout"), std::string::npos) << r.message;
 }

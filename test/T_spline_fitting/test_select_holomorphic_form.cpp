@@ -153,6 +153,52 @@ TEST(SelectHolomorphicForm, EnumerationAgreesWithTheBox)
   }
 }
 
+// Genus 133 (cheese.off of CGAL's data): 133 handles whose forms barely interact, seen through a
+// random unimodular change of basis. The lowest classes are known: each handle h contributes
+// three of energy s_h (s_h = 1 + h / 1000), and no class mixing handles is within twice the
+// minimum. The reduction and the enumeration must find them in 266 dimensions.
+TEST(SelectHolomorphicForm, EnumerationInHighGenusFindsTheKnownLowestClasses)
+{
+  const int handles = 133, n = 2 * handles;
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(n, n);
+  for(int h = 0; h < handles; ++h)
+  {
+    const double s = 1 + h / 1000.0;
+    G(2 * h, 2 * h) = G(2 * h + 1, 2 * h + 1) = s;
+    G(2 * h, 2 * h + 1) = G(2 * h + 1, 2 * h) = 0.5 * s;
+  }
+  CGAL::Random rnd(11);
+  Eigen::MatrixXd W = Eigen::MatrixXd::Identity(n, n);
+  for(int step = 0; step < 4 * n; ++step)
+  {
+    const int i = rnd.get_int(0, n), j = rnd.get_int(0, n);
+    if(i != j)
+      W.col(i) += double(rnd.get_int(-2, 3)) * W.col(j);
+  }
+  const Eigen::MatrixXd Gw = W.transpose() * G * W;
+
+  const Eigen::MatrixXd U = TSF::internal::lll_reduce(Gw);
+  const Eigen::MatrixXd Q = U.transpose() * Gw * U;
+  EXPECT_NEAR(std::abs((W * U).fullPivLu().determinant()), 1.0, 1e-6) << "the reduction is unimodular";
+  EXPECT_LT(Q.diagonal().maxCoeff(), 2.0) << "the reduced basis is made of short vectors";
+
+  const auto chosen = TSF::internal::lowest_energy_classes(Gw, 24, 2.0);
+  ASSERT_EQ(chosen.size(), 24u);
+  for(std::size_t c = 0; c < chosen.size(); ++c)
+  {
+    EXPECT_NEAR(chosen[c].energy, 1 + double(c / 3) / 1000.0, 1e-9) << "class " << c;
+    // the class in the handles' own basis is one of the three short vectors of one handle
+    Eigen::VectorXd k(n);
+    for(int i = 0; i < n; ++i) k(i) = double(chosen[c].k[i]);
+    const Eigen::VectorXd on_handles = W * k;
+    int handles_used = 0;
+    for(int h = 0; h < handles; ++h)
+      handles_used += on_handles(2 * h) != 0 || on_handles(2 * h + 1) != 0 ? 1 : 0;
+    EXPECT_EQ(handles_used, 1) << "class " << c;
+    EXPECT_LE(on_handles.lpNorm<1>(), 2.0) << "class " << c;
+  }
+}
+
 TEST(SelectHolomorphicForm, LatticeReductionOfKnownLattices)
 {
   // tau = i sqrt 3 given through a skewed basis (1, 2 + i sqrt 3)

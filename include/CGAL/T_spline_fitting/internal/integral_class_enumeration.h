@@ -54,14 +54,20 @@ inline double class_energy(const Eigen::MatrixXd& G, const std::vector<long>& k)
 
 /// LLL reduction (delta = 0.99) of the lattice Z^n with Gram matrix G; returns the unimodular U
 /// whose columns are the reduced basis, so that U^T G U is reduced.
+///
+/// The Gram-Schmidt coefficients mu and squared lengths b are computed once and then updated by
+/// every size reduction and swap (Cohen, A Course in Computational Algebraic Number Theory,
+/// algorithm 2.6.3): O(n) per step, where recomputing them costs O(n^3) (cheese.off of CGAL's
+/// data, genus 133, took more than 300 s). They are recomputed from U^T G U whenever the
+/// updates may have drifted (a squared length that is not positive), and every 4n swaps.
 inline Eigen::MatrixXd lll_reduce(const Eigen::MatrixXd& G)
 {
   const Eigen::Index n = G.rows();
   Eigen::MatrixXd U = Eigen::MatrixXd::Identity(n, n);
-  auto gram = [&]() { return Eigen::MatrixXd(U.transpose() * G * U); };
-  auto gso = [&](const Eigen::MatrixXd& g, Eigen::MatrixXd& mu, Eigen::VectorXd& b) {
-    mu = Eigen::MatrixXd::Zero(n, n);
-    b = Eigen::VectorXd::Zero(n);
+  Eigen::MatrixXd mu = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
+  auto gram_schmidt = [&]() {
+    const Eigen::MatrixXd g = U.transpose() * G * U;
     for(Eigen::Index i = 0; i < n; ++i)
     {
       for(Eigen::Index j = 0; j < i; ++j)
@@ -75,34 +81,62 @@ inline Eigen::MatrixXd lll_reduce(const Eigen::MatrixXd& G)
       b(i) = s;
     }
   };
-  Eigen::MatrixXd mu;
-  Eigen::VectorXd b;
-  Eigen::Index k = 1;
-  for(int guard = 0; k < n && guard < 100000; ++guard)
-  {
-    gso(gram(), mu, b);
-    for(Eigen::Index j = k - 1; j >= 0; --j)
+  // column k -= q column l, with mu following
+  auto reduce = [&](Eigen::Index k, Eigen::Index l) {
+    const double q = std::round(mu(k, l));
+    if(q == 0)
+      return;
+    U.col(k) -= q * U.col(l);
+    for(Eigen::Index j = 0; j < l; ++j) mu(k, j) -= q * mu(l, j);
+    mu(k, l) -= q;
+  };
+  auto swap = [&](Eigen::Index k) {
+    U.col(k).swap(U.col(k - 1));
+    for(Eigen::Index j = 0; j < k - 1; ++j) std::swap(mu(k, j), mu(k - 1, j));
+    const double m = mu(k, k - 1);
+    const double B = b(k) + m * m * b(k - 1);
+    mu(k, k - 1) = m * b(k - 1) / B;
+    b(k) = b(k - 1) * b(k) / B;
+    b(k - 1) = B;
+    for(Eigen::Index i = k + 1; i < n; ++i)
     {
-      const double q = std::round(mu(k, j));
-      if(q != 0)
+      const double t = mu(i, k);
+      mu(i, k) = mu(i, k - 1) - m * t;
+      mu(i, k - 1) = t + mu(k, k - 1) * mu(i, k);
+    }
+  };
+  if(n < 2)
+    return U;
+  gram_schmidt();
+  Eigen::Index k = 1;
+  long swaps_since_refresh = 0;
+  for(long guard = 0; k < n && guard < 1000000; ++guard)
+  {
+    reduce(k, k - 1);
+    if(b(k) < (0.99 - mu(k, k - 1) * mu(k, k - 1)) * b(k - 1))
+    {
+      swap(k);
+      k = std::max<Eigen::Index>(k - 1, 1);
+      if(++swaps_since_refresh > 4 * n || !(b(k) > 0) || !(b(k - 1) > 0))
       {
-        U.col(k) -= q * U.col(j);
-        gso(gram(), mu, b);
+        gram_schmidt();
+        swaps_since_refresh = 0;
       }
     }
-    if(b(k) >= (0.99 - mu(k, k - 1) * mu(k, k - 1)) * b(k - 1))
-      ++k;
     else
     {
-      U.col(k).swap(U.col(k - 1));
-      k = std::max<Eigen::Index>(k - 1, 1);
+      for(Eigen::Index l = k - 2; l >= 0; --l) reduce(k, l);
+      ++k;
     }
   }
   return U;
 }
 
-/// All integer x != 0 with x^T Q x <= radius (Fincke-Pohst), at most `limit` of them.
-inline std::vector<std::vector<long> > fincke_pohst(const Eigen::MatrixXd& Q, double radius, std::size_t limit)
+/// All integer x != 0 with x^T Q x <= radius (Fincke-Pohst), at most `limit` of them, found
+/// within `max_nodes` steps of the search tree. Both caps only bite in high dimension (2g in the
+/// hundreds), where the search tree can grow exponentially; what was found by then is returned.
+inline std::vector<std::vector<long> > fincke_pohst(const Eigen::MatrixXd& Q, double radius, std::size_t limit,
+                                                    std::size_t max_nodes = 20000000)
 {
   const int n = int(Q.rows());
   // x^T Q x = sum_i q(i,i) (x_i + sum_{j>i} q(i,j) x_j)^2 from the Cholesky factor
@@ -131,7 +165,7 @@ inline std::vector<std::vector<long> > fincke_pohst(const Eigen::MatrixXd& Q, do
     upper[l] = long(std::floor(c + r + 1e-12));
   };
   set_bounds(i);
-  while(true)
+  for(std::size_t nodes = 0; nodes < max_nodes; ++nodes)
   {
     if(x[i] > upper[i])
     {
