@@ -20,13 +20,23 @@ namespace TSF = CGAL::T_spline_fitting;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 
+namespace {
+// Extracts `member` (a path inside CGAL's data archive) into a scratch folder; returns its path
+// there, or an empty string when tar fails.
+std::string extract_from_cgal_data(const std::string& member)
+{
+  const std::string dir = tsf_test::scratch_dir();
+  const std::string command = "tar -xzf '" + std::string(TSF_CGAL_DATA_ARCHIVE) + "' -C '" + dir + "' '" + member + "'";
+  return std::system(command.c_str()) == 0 ? dir + "/" + member : std::string();
+}
+} // namespace
+
 TEST(CgalDatasets, EveryMeshIsRepairedOrRefusedWithAMessage)
 {
   if(!tsf_test::file_exists(TSF_CGAL_DATA_ARCHIVE))
     GTEST_SKIP() << "CGAL's data archive is absent (install libcgal-demo)";
-  const std::string dir = tsf_test::scratch_dir();
-  ASSERT_EQ(std::system(("tar -xzf '" + std::string(TSF_CGAL_DATA_ARCHIVE) + "' -C '" + dir + "' data/meshes").c_str()), 0);
-  const std::string meshes = dir + "/data/meshes";
+  const std::string meshes = extract_from_cgal_data("data/meshes");
+  ASSERT_FALSE(meshes.empty());
 
   std::vector<std::string> names;
   if(DIR* d = opendir(meshes.c_str()))
@@ -90,10 +100,10 @@ TEST(CgalDatasets, ElksRunawayFitStopsSoonAndKeepsItsBestSurface)
 {
   if(!tsf_test::file_exists(TSF_CGAL_DATA_ARCHIVE))
     GTEST_SKIP() << "CGAL's data archive is absent (install libcgal-demo)";
-  const std::string dir = tsf_test::scratch_dir();
-  ASSERT_EQ(std::system(("tar -xzf '" + std::string(TSF_CGAL_DATA_ARCHIVE) + "' -C '" + dir + "' data/meshes/elk.off").c_str()), 0);
+  const std::string file = extract_from_cgal_data("data/meshes/elk.off");
+  ASSERT_FALSE(file.empty());
   Mesh m;
-  ASSERT_TRUE(TSF::read_and_check_mesh(dir + "/data/meshes/elk.off", m).is_valid());
+  ASSERT_TRUE(TSF::read_and_check_mesh(file, m).is_valid());
   TSF::T_spline_surface<K> surface;
   const TSF::Fitting_report r = TSF::fit_T_spline(m, surface, TSF::parameters::position_tolerance(0.002));
   ASSERT_TRUE(r.result.has_value()) << r.message;
@@ -123,10 +133,10 @@ TEST(CgalDatasets, CheeseOfGenus133IsRefusedWithAMessage)
 {
   if(!tsf_test::file_exists(TSF_CGAL_DATA_ARCHIVE))
     GTEST_SKIP() << "CGAL's data archive is absent (install libcgal-demo)";
-  const std::string dir = tsf_test::scratch_dir();
-  ASSERT_EQ(std::system(("tar -xzf '" + std::string(TSF_CGAL_DATA_ARCHIVE) + "' -C '" + dir + "' data/meshes/cheese.off").c_str()), 0);
+  const std::string file = extract_from_cgal_data("data/meshes/cheese.off");
+  ASSERT_FALSE(file.empty());
   Mesh m;
-  const TSF::Mesh_check_result checked = TSF::read_and_check_mesh(dir + "/data/meshes/cheese.off", m);
+  const TSF::Mesh_check_result checked = TSF::read_and_check_mesh(file, m);
   ASSERT_TRUE(checked.is_valid());
   EXPECT_EQ(checked.facts.components.front().genus, 133);
   TSF::T_spline_surface<K> surface;
