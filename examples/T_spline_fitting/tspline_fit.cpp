@@ -116,6 +116,10 @@ int run_layout_only(const Options& opt)
   const std::string unsupported = TSF::unsupported_topology(report.input);
   if(!unsupported.empty())
     return refuse_unsupported(unsupported);
+  if(report.input.components.size() > 1)
+    return refuse_unsupported("--layout-only shows the layout of one connected component and this mesh has " +
+                              std::to_string(report.input.components.size()) + " connected components (the conversion "
+                              "takes them all); split it, e.g. with CGAL::Polygon_mesh_processing::split_connected_components");
 
   TSF::Conformal_net<Mesh> net;
   {

@@ -2,9 +2,13 @@
 // mesh or a refusal with a message, never a crash; a few well-known models have known topology.
 // elk, a coarse genus-1 mesh whose fit runs away, stops soon after its best surface; cheese, of
 // genus 133, is refused with a message instead of hanging in the choice of its form.
+// blobby_3cc, three loose disks, is fitted one disk at a time into one surface.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/T_spline_fitting/IO/internal/Patch_complex_facts.h>
+#include <CGAL/T_spline_fitting/bezier_patch_complex_from_T_spline.h>
 #include <CGAL/T_spline_fitting/convert_mesh.h>
+#include <CGAL/T_spline_fitting/measure_fitting_error.h>
 #include <CGAL/T_spline_fitting/mesh_checks.h>
 
 #include "test_support.h"
@@ -12,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <dirent.h>
+#include <algorithm>
 #include <map>
 #include <string>
 #include <vector>
@@ -143,4 +148,41 @@ TEST(CgalDatasets, CheeseOfGenus133IsRefusedWithAMessage)
   const TSF::Fitting_report r = TSF::fit_T_spline(m, surface, TSF::parameters::position_tolerance(0.002));
   EXPECT_FALSE(r.result.has_value());
   EXPECT_NE(r.message.find("no conformal layout"), std::string::npos) << r.message;
+}
+
+// Three loose disks, one (the second) with obtuse angles across boundary edges: its rectangle map
+// overshoots the rectangle there until those vertices are put back on their sides. Each disk is
+// fitted on its own and the surfaces are joined, one shell per disk.
+TEST(CgalDatasets, BlobbysThreeDisksGetOneSurface)
+{
+  if(!tsf_test::file_exists(TSF_CGAL_DATA_ARCHIVE))
+    GTEST_SKIP() << "CGAL's data archive is absent (install libcgal-demo)";
+  const std::string file = extract_from_cgal_data("data/meshes/blobby_3cc.off");
+  ASSERT_FALSE(file.empty());
+  Mesh m;
+  const TSF::Mesh_check_result checked = TSF::read_and_check_mesh(file, m);
+  ASSERT_TRUE(checked.is_valid());
+  ASSERT_EQ(checked.facts.components.size(), 3u);
+  TSF::T_spline_surface<K> surface;
+  const TSF::Fitting_report r = TSF::fit_T_spline(m, surface, TSF::parameters::position_tolerance(0.002));
+  ASSERT_TRUE(r.result.has_value()) << r.message;
+  ASSERT_EQ(r.components.size(), 3u);
+  // The whole input's distances are the components' largest, in units of the whole diagonal.
+  std::size_t control_points = 0;
+  double largest = 0;
+  for(std::size_t k = 0; k < 3; ++k)
+  {
+    const TSF::Fitting_report& part = r.components[k];
+    ASSERT_TRUE(part.result.has_value()) << part.message;
+    control_points += part.result->control_points;
+    largest = std::max(largest, part.result->max_distance_mesh_to_surface * checked.facts.components[k].bbox_diagonal /
+                                    checked.facts.bbox_diagonal);
+  }
+  EXPECT_EQ(surface.number_of_control_points(), control_points);
+  EXPECT_DOUBLE_EQ(r.result->max_distance_mesh_to_surface, largest);
+  const TSF::IO::Bezier_patch_complex patches = TSF::make_bezier_patch_complex(surface);
+  EXPECT_EQ(TSF::IO::internal::patch_complex_shells(patches).size(), 3u);
+  // An independent measurement of the joined surface against the whole mesh agrees.
+  const TSF::Fitting_error again = TSF::measure_fitting_error(m, patches);
+  EXPECT_NEAR(again.relative_max_distance_mesh_to_surface, largest, 0.05 * largest);
 }

@@ -101,6 +101,51 @@ TEST(ConvertMesh, ThinnedParameterizationFitsTheFullInput)
   EXPECT_TRUE(noted);
 }
 
+// Two tori, the second half as large and far away: each component is fitted on its own and the
+// surfaces are joined into one. The tolerance is held in model units of the whole input, so the
+// smaller torus gets the larger relative tolerance, and an independent measurement of the joined
+// surface against the whole mesh agrees.
+TEST(ConvertMesh, ComponentsAreFittedOneByOneIntoOneSurface)
+{
+  std::istringstream big_off(tsf_test::torus_off(64, 32)), small_off(tsf_test::torus_off(64, 32));
+  Mesh mesh, small;
+  ASSERT_TRUE(CGAL::IO::read_OFF(big_off, mesh));
+  ASSERT_TRUE(CGAL::IO::read_OFF(small_off, small));
+  for(Mesh::Vertex_index v : small.vertices())
+    small.point(v) = K::Point_3(10 + small.point(v).x() / 2, small.point(v).y() / 2, small.point(v).z() / 2);
+  CGAL::copy_face_graph(small, mesh);
+  TSF::T_spline_surface<K> surface;
+  const TSF::Fitting_report r =
+      TSF::fit_T_spline(mesh, surface, TSF::parameters::position_tolerance(0.002).normal_tolerance(0.1));
+  ASSERT_EQ(r.status, TSF::Fitting_report::CONVERGED) << r.message;
+  ASSERT_EQ(r.input.components.size(), 2u);
+  ASSERT_EQ(r.components.size(), 2u);
+  std::size_t control_points = 0;
+  for(std::size_t k = 0; k < 2; ++k)
+  {
+    const TSF::Fitting_report& part = r.components[k];
+    EXPECT_EQ(part.status, TSF::Fitting_report::CONVERGED) << part.message;
+    EXPECT_NEAR(part.position_tolerance, 0.002 * r.input.bbox_diagonal / r.input.components[k].bbox_diagonal, 1e-12);
+    EXPECT_EQ(part.layout->method, "genus-1 lattice");
+    control_points += part.result->control_points;
+  }
+  EXPECT_GT(r.components[1].position_tolerance, r.components[0].position_tolerance);
+  EXPECT_EQ(surface.number_of_control_points(), control_points);
+  EXPECT_EQ(r.result->control_points, control_points);
+  EXPECT_LE(std::max(r.result->max_distance_mesh_to_surface, r.result->max_distance_surface_to_mesh), 0.002);
+  EXPECT_LE(r.result->max_cell_normal_error, 0.1);
+  ASSERT_EQ(r.error.vertex_distances.size(), mesh.number_of_vertices());
+  EXPECT_LE(*std::max_element(r.error.vertex_distances.begin(), r.error.vertex_distances.end()),
+            0.002 * r.input.bbox_diagonal);
+  EXPECT_GT(r.error.vertex_distances.back(), 0.) << "the small torus's vertices are measured too";
+
+  const TSF::Fitting_error again = TSF::measure_fitting_error(mesh, TSF::make_bezier_patch_complex(surface));
+  EXPECT_LE(std::max(again.relative_max_distance_mesh_to_surface, again.relative_max_distance_surface_to_mesh), 0.002);
+  EXPECT_NEAR(again.relative_max_distance_mesh_to_surface, r.result->max_distance_mesh_to_surface,
+              0.05 * r.result->max_distance_mesh_to_surface);
+  EXPECT_LE(again.max_cell_normal_error, 0.1);
+}
+
 // The parameterization runs on a copy whose vertices copy_face_graph numbers in its own order; the
 // chart must come back to the input's numbering. A torus whose file lists its vertices shuffled
 // converts exactly like the ordered one.

@@ -106,17 +106,23 @@ namespace {
 
 const char* const tetrahedron_off = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
 const char* const two_triangles_off = "OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n5 0 0\n6 0 0\n5 1 0\n3 0 1 2\n3 3 4 5\n";
+// A triangle (a disk, converted) and a tetrahedron (genus 0, not yet).
+const char* const triangle_and_tetrahedron_off = "OFF\n7 5 0\n5 0 0\n6 0 0\n5 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                                                 "3 0 1 2\n3 3 5 4\n3 3 4 6\n3 3 6 5\n3 4 5 6\n";
 
 } // namespace
 
 TEST(TsplineFitCli, UnsupportedTopologiesExitWithTwoAndSaySo)
 {
   const std::string dir = tsf_test::scratch_dir();
-  for(const auto& [name, text, words] : std::vector<std::tuple<std::string, std::string, std::string>>{
-          {"tetrahedron.off", tetrahedron_off, "genus 0"}, {"two.off", two_triangles_off, "2 connected components"}})
+  for(const auto& [name, text, words, modes] :
+      std::vector<std::tuple<std::string, std::string, std::string, std::vector<std::string>>>{
+          {"tetrahedron.off", tetrahedron_off, "genus 0", {"", "--layout-only "}},
+          {"mixed.off", triangle_and_tetrahedron_off, "component 2 of 2 (4 vertices): closed surfaces of genus 0", {""}},
+          {"two.off", two_triangles_off, "2 connected components", {"--layout-only "}}})
   {
     const std::string mesh = tsf_test::write_file(dir, name, text);
-    for(const std::string mode : {"", "--layout-only "})
+    for(const std::string& mode : modes)
     {
       SCOPED_TRACE(mode + name);
       const auto r = run_command(tspline_fit() + " " + mode + "'" + mesh + "' --output '" + dir + "/out'", dir);
@@ -257,6 +263,32 @@ TEST(TsplineFitCli, ASingleTriangleIsConverted)
   EXPECT_EQ(j.at("status").as_string(), "converged");
   EXPECT_EQ(j.at("input").at("checks").at("repairs").at("split_boundary_edges").as_number(), 1);
   EXPECT_LT(j.at("result").at("max_cell_normal_error").as_number(), 1e-9);
+}
+
+TEST(TsplineFitCli, ComponentsAreConvertedIntoOneShellEach)
+{
+  // Two triangles far apart: each is split and fitted on its own; the STEP file holds one open
+  // shell per triangle, and the report one entry per component.
+  const std::string dir = tsf_test::scratch_dir();
+  const std::string mesh = tsf_test::write_file(dir, "two.off", two_triangles_off);
+  const auto r = run_command(tspline_fit() + " '" + mesh + "' --output '" + dir + "/two'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json j = Json::parse(tsf_test::read_file(dir + "/two.report.json"));
+  EXPECT_EQ(j.at("status").as_string(), "converged");
+  ASSERT_EQ(j.at("components").size(), 2u);
+  double control_points = 0;
+  for(std::size_t k = 0; k < 2; ++k)
+  {
+    EXPECT_EQ(j.at("components")[k].at("status").as_string(), "converged");
+    control_points += j.at("components")[k].at("result").at("control_points").as_number();
+  }
+  EXPECT_EQ(j.at("result").at("control_points").as_number(), control_points);
+  EXPECT_LT(j.at("result").at("max_cell_normal_error").as_number(), 1e-9);
+  const std::string step = tsf_test::read_file(dir + "/two.step");
+  std::size_t shells = 0;
+  for(std::size_t at = step.find("OPEN_SHELL"); at != std::string::npos; at = step.find("OPEN_SHELL", at + 1))
+    ++shells;
+  EXPECT_EQ(shells, 2u);
 }
 
 TEST(TsplineFitCli, TooFewControlPointsExitWithThreeAndKeepTheBestSurface)

@@ -87,6 +87,10 @@ struct Fitting_report
   std::vector<std::string> notes;                           ///< what was decided automatically and why
   std::vector<Fitting_round> rounds;                        ///< the adaptive loop's history
   Fitting_error error; ///< the honest measurement of the surface (per-sample detail; not in the JSON)
+  /// For an input of several connected components: the report of each, in the order of
+  /// `input.components` (distances relative to the component's own diagonal). The members
+  /// above then describe the whole input; `error.patches` lists the cells component by component.
+  std::vector<Fitting_report> components;
 
   void add_timing(const std::string& stage, double seconds)
   {
@@ -212,6 +216,13 @@ inline internal::Json to_json(const Fitting_report& r)
     rounds.push_back(one);
   }
   j["rounds"] = rounds;
+  if(!r.components.empty())
+  {
+    Json parts = Json::array();
+    for(const Fitting_report& c : r.components)
+      parts.push_back(to_json(c));
+    j["components"] = parts;
+  }
   return j;
 }
 

@@ -16,6 +16,7 @@
 #include <CGAL/T_spline_fitting/mesh_checks.h>
 #include <CGAL/T_spline_fitting/named_parameters.h>
 #include <CGAL/T_spline_fitting/thin_mesh.h>
+#include <CGAL/T_spline_fitting/internal/fit_per_component.h>
 #include <CGAL/T_spline_fitting/internal/split_short_boundary.h>
 
 #include <CGAL/Surface_mesh.h>
@@ -87,19 +88,31 @@ Layout_summary summarize_layout(const Conformal_net<TriangleMesh>& net)
 
 /// Why a topology is not converted yet, or the empty string if it is (closed of genus >= 1,
 /// disk, annulus; one connected component).
-inline std::string unsupported_topology(const Topology_facts& facts)
+inline std::string unsupported_component(const Component_facts& c)
 {
-  if(facts.components.size() != 1)
-    return "the mesh has " + std::to_string(facts.components.size()) +
-           " connected components; this version converts one at a time (split it, e.g. with "
-           "CGAL::Polygon_mesh_processing::split_connected_components, and convert each part)";
-  const Component_facts& c = facts.components.front();
   if(c.is_closed() && c.genus == 0)
     return "closed surfaces of genus 0 (sphere-like) are not yet supported: they need the sphere map of a later version";
   if(!c.is_closed() && !(c.genus == 0 && c.boundary_loops <= 2))
     return "surfaces with boundary are supported as disks (genus 0, one boundary loop) and annuli (genus 0, two "
            "loops); this one has genus " + std::to_string(c.genus) + " and " + std::to_string(c.boundary_loops) +
            " boundary loops, which is not yet supported";
+  return std::string();
+}
+
+/// Why the topology of `facts` is not converted, or empty. Each connected component is converted
+/// on its own, so the first unsupported one is named.
+inline std::string unsupported_topology(const Topology_facts& facts)
+{
+  if(facts.components.empty())
+    return "the mesh has no faces";
+  for(std::size_t k = 0; k < facts.components.size(); ++k)
+  {
+    const std::string why = unsupported_component(facts.components[k]);
+    if(!why.empty())
+      return facts.components.size() == 1
+                 ? why
+                 : internal::component_name(k, facts.components.size(), facts.components[k].vertices) + ": " + why;
+  }
   return std::string();
 }
 
@@ -314,26 +327,93 @@ std::string tolerance_miss_explanation(const Fitting_report& report, const T_spl
   return out.str();
 }
 
-} // namespace internal
+/// fit_T_spline() on a mesh of several connected components: `fit_one(part, surface, tolerance)`
+/// converts one component at the given relative position tolerance. `report` holds the facts of
+/// the whole input and receives the merged outcome, the reports of the components in
+/// `report.components`.
+template <typename TriangleMesh, typename GeomTraits, typename NamedParameters, typename Fit_one>
+Fitting_report fit_T_spline_per_component(const TriangleMesh& mesh, T_spline_surface<GeomTraits>& surface,
+                                          const NamedParameters& np, Fitting_report report, Fit_one fit_one)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef CGAL::Surface_mesh<typename GeomTraits::Point_3> Part;
+  std::vector<Part> parts;
+  std::vector<std::vector<std::size_t> > input_vertex;
+  split_connected_components(mesh,
+                             choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                              get_const_property_map(CGAL::vertex_point, mesh)),
+                             CGAL::get_initialized_vertex_index_map(mesh, np), parts, input_vertex);
+  const std::size_t n = parts.size();
+  const double diagonal = report.input.bbox_diagonal;
+  std::vector<T_spline_surface<GeomTraits> > surfaces(n);
+  std::vector<const T_spline_surface<GeomTraits>*> joined;
+  std::vector<const Fitting_error*> errors;
+  std::vector<Result_summary> summaries;
+  std::vector<double> diagonals;
+  std::vector<std::string> misses;
+  Layout_summary layout;
+  layout.method = "per component";
+  layout.valid = true;
+  layout.details = Json::array();
+  for(std::size_t k = 0; k < n; ++k)
+  {
+    const std::string name = component_name(k, n, parts[k].number_of_vertices());
+    const double part_diagonal = report.input.components[k].bbox_diagonal;
+    const double scale = part_diagonal > 0 ? diagonal / part_diagonal : 1.;
+    report.components.push_back(fit_one(parts[k], surfaces[k], report.position_tolerance * scale));
+    Fitting_report& part = report.components.back();
+    for(const auto& t : part.timings_s)
+      report.add_timing(t.first, t.second);
+    if(part.status == Fitting_report::UNSUPPORTED_INPUT || part.status == Fitting_report::FAILED || !part.result)
+    {
+      report.status = part.status == Fitting_report::UNSUPPORTED_INPUT ? part.status : Fitting_report::FAILED;
+      report.message = name + ": " + part.message;
+      return report;
+    }
+    if(part.layout)
+    {
+      layout.patches += part.layout->patches;
+      layout.zero_points += part.layout->zero_points;
+      layout.zero_multiplicity_sum += part.layout->zero_multiplicity_sum;
+      layout.extraordinary_points += part.layout->extraordinary_points;
+      layout.valid = layout.valid && part.layout->valid;
+      layout.details.push_back(Json(part.layout->method));
+    }
+    joined.push_back(&surfaces[k]);
+    summaries.push_back(*part.result);
+    diagonals.push_back(part_diagonal);
+    if(part.status != Fitting_report::CONVERGED)
+      misses.push_back(name + ": " + part.message);
+  }
+  const Check_result united = disjoint_union(joined, surface);
+  if(!united)
+  {
+    report.status = Fitting_report::FAILED;
+    report.message = "the surfaces of the components could not be joined: " + united.message;
+    return report;
+  }
+  for(const Fitting_report& part : report.components)
+    errors.push_back(&part.error);
+  report.layout = layout;
+  report.result = merge_component_summaries(summaries, diagonals, diagonal);
+  report.error = merge_component_errors(errors, input_vertex, num_vertices(mesh), diagonal);
+  report.notes.push_back("the input has " + std::to_string(n) + " connected components; each was converted on its "
+                         "own (its own layout and fit, the position tolerance in model units of the whole input) and "
+                         "the surfaces were joined into one, with one shell per component in STEP and IGES");
+  std::string message;
+  for(const std::string& m : misses)
+    message += (message.empty() ? "" : "; ") + m;
+  report.status = misses.empty() ? Fitting_report::CONVERGED : Fitting_report::NOT_CONVERGED;
+  report.message = message;
+  return report;
+}
 
-/// Converts `mesh` into `surface`: the T-spline with as few control points as the fit finds that
-/// meets both tolerances against `mesh`, as measured by measure_fitting_error(). Returns the
-/// report of DESIGN section 1; `report.status` says whether the surface converged, did not
-/// (best surface kept), or why there is none (unsupported topology, failed stage).
-///
-/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles, with one connected,
-///         outward oriented component (read_and_check_mesh() gives such meshes)
-/// \tparam GeomTraits the kernel of the surface
-/// \param mesh the input
-/// \param surface receives the converged surface, or the best one found
-/// \param np named parameters: `position_tolerance`, `normal_tolerance`, `max_control_points`,
-///        `visitor`, `thinning_threshold` (default `default_thinning_threshold`: meshes with more
-///        vertices are parameterized on a Garland-Heckbert thinned copy, the fit and the measurement
-///        always use `mesh`), `thinning_target` (default `default_thinning_target`), the parameters
-///        of compute_conformal_net() and of fit_T_spline_on_layout(), `vertex_point_map`, `geom_traits`
-template <typename TriangleMesh, typename GeomTraits, typename NamedParameters = parameters::Default_named_parameters>
-Fitting_report fit_T_spline(const TriangleMesh& mesh, T_spline_surface<GeomTraits>& surface,
-                            const NamedParameters& np = parameters::default_values())
+// fit_T_spline(); with `split` false (a component already split off), one component only, so that
+// the per-component call does not instantiate itself again.
+template <bool split, typename TriangleMesh, typename GeomTraits, typename NamedParameters>
+Fitting_report fit_T_spline_impl(const TriangleMesh& mesh, T_spline_surface<GeomTraits>& surface,
+                                 const NamedParameters& np)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
@@ -368,6 +448,23 @@ Fitting_report fit_T_spline(const TriangleMesh& mesh, T_spline_surface<GeomTrait
   const std::string unsupported = unsupported_topology(report.input);
   if(!unsupported.empty())
     return stop(Fitting_report::UNSUPPORTED_INPUT, unsupported);
+  if(report.input.components.size() > 1)
+  {
+    if constexpr(split)
+      return internal::fit_T_spline_per_component(
+          mesh, surface, np, report,
+          [&](const Work_mesh& part, T_spline_surface<GeomTraits>& part_surface, double tolerance) {
+            // The part's own maps replace any the caller gave for `mesh`.
+            const Named_function_parameters<double, internal_np::position_tolerance_t, NamedParameters> at(tolerance,
+                                                                                                          np);
+            return fit_T_spline_impl<false>(part, part_surface,
+                                            at.vertex_point_map(get(CGAL::vertex_point, part))
+                                                .vertex_index_map(get(CGAL::vertex_index, part))
+                                                .face_index_map(get(CGAL::face_index, part)));
+          });
+    else
+      return stop(Fitting_report::FAILED, "a split-off component has several components");
+  }
   const std::size_t border = internal::border_halfedge_count(mesh);
   if(report.input.components.front().boundary_loops == 1 && border < internal::rectangle_map_boundary_vertices)
     return stop(Fitting_report::UNSUPPORTED_INPUT,
@@ -471,6 +568,35 @@ Fitting_report fit_T_spline(const TriangleMesh& mesh, T_spline_surface<GeomTrait
   if(fit.converged)
     return stop(Fitting_report::CONVERGED, fit.message);
   return stop(Fitting_report::NOT_CONVERGED, fit.message + internal::tolerance_miss_explanation(report, surface));
+}
+
+} // namespace internal
+
+/// Converts `mesh` into `surface`: the T-spline with as few control points as the fit finds that
+/// meets both tolerances against `mesh`, as measured by measure_fitting_error(). Returns the
+/// report of DESIGN section 1; `report.status` says whether the surface converged, did not
+/// (best surface kept), or why there is none (unsupported topology, failed stage).
+///
+/// An input of several connected components is converted one component at a time, at the same
+/// position tolerance in model units, and `surface` is their disjoint union (one shell per component
+/// in STEP and IGES); `report.components` holds the report of each, and `max_control_points`
+/// applies to each.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles, with outward oriented
+///         components (read_and_check_mesh() gives such meshes)
+/// \tparam GeomTraits the kernel of the surface
+/// \param mesh the input
+/// \param surface receives the converged surface, or the best one found
+/// \param np named parameters: `position_tolerance`, `normal_tolerance`, `max_control_points`,
+///        `visitor`, `thinning_threshold` (default `default_thinning_threshold`: meshes with more
+///        vertices are parameterized on a Garland-Heckbert thinned copy, the fit and the measurement
+///        always use `mesh`), `thinning_target` (default `default_thinning_target`), the parameters
+///        of compute_conformal_net() and of fit_T_spline_on_layout(), `vertex_point_map`, `geom_traits`
+template <typename TriangleMesh, typename GeomTraits, typename NamedParameters = parameters::Default_named_parameters>
+Fitting_report fit_T_spline(const TriangleMesh& mesh, T_spline_surface<GeomTraits>& surface,
+                            const NamedParameters& np = parameters::default_values())
+{
+  return internal::fit_T_spline_impl<true>(mesh, surface, np);
 }
 
 } // namespace T_spline_fitting

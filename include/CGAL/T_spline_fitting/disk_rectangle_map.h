@@ -18,6 +18,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Real_timer.h>
 
+#include <algorithm>
 #include <array>
 #include <complex>
 #include <iostream>
@@ -57,6 +58,7 @@ struct Disk_rectangle_map
   std::size_t flipped_faces = 0;                    ///< image triangles not positively oriented (exact test)
   std::size_t flipped_faces_off_boundary = 0;       ///< of those, faces without a boundary vertex
   std::size_t negative_cotangent_weights = 0;
+  std::size_t clamped_vertices = 0; ///< vertices whose image overshot the rectangle, put back on its sides
   double solve_seconds = 0;
   internal::Mesh_indexing<TriangleMesh> indexing;
 };
@@ -191,6 +193,17 @@ Disk_rectangle_map<TriangleMesh> disk_rectangle_map(const TriangleMesh& tm,
   r.modulus = internal::dirichlet_energy(m, d.weights.weight, u);
   r.reciprocal_modulus = internal::dirichlet_energy(m, d.weights.weight, v);
   r.reciprocal_error = std::abs(r.modulus * r.reciprocal_modulus - 1);
+  // A negative cotangent weight on a boundary edge (an obtuse angle across it; no intrinsic flip
+  // removes it) voids the maximum principle there, and a free boundary vertex may overshoot its
+  // side. It is put back on the side, so that every vertex has a chart point in the rectangle; the
+  // triangles this folds are counted with the other folded ones.
+  for(std::size_t x = 0; x < m.nv; ++x)
+    if(!(u[x] >= 0 && u[x] <= 1 && v[x] >= 0 && v[x] <= 1))
+    {
+      u[x] = std::min(1., std::max(0., u[x]));
+      v[x] = std::min(1., std::max(0., v[x]));
+      ++r.clamped_vertices;
+    }
 
   std::vector<std::complex<double> > image(m.nv);
   for(std::size_t x = 0; x < m.nv; ++x)

@@ -257,12 +257,9 @@ Mesh_check_result check_and_repair_polygon_soup(Polygon_soup soup, TriangleMesh&
   }
 
   compute_topology_facts(tm, facts, CGAL::parameters::vertex_point_map(vpm).geom_traits(gt));
-  if(facts.components.size() == 1 && facts.components.front().genus == 0 && facts.components.front().boundary_loops == 1)
-  {
-    facts.repairs.split_boundary_edges = internal::split_short_disk_boundary(tm, vpm, gt);
-    if(facts.repairs.split_boundary_edges > 0)
-      compute_topology_facts(tm, facts, CGAL::parameters::vertex_point_map(vpm).geom_traits(gt));
-  }
+  facts.repairs.split_boundary_edges = internal::split_short_disk_boundaries(tm, vpm, gt, facts);
+  if(facts.repairs.split_boundary_edges > 0)
+    compute_topology_facts(tm, facts, CGAL::parameters::vertex_point_map(vpm).geom_traits(gt));
   return result;
 }
 

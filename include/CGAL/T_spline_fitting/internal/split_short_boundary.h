@@ -9,11 +9,15 @@
 #ifndef CGAL_T_SPLINE_FITTING_INTERNAL_SPLIT_SHORT_BOUNDARY_H
 #define CGAL_T_SPLINE_FITTING_INTERNAL_SPLIT_SHORT_BOUNDARY_H
 
+#include <CGAL/T_spline_fitting/Topology_facts.h>
+
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
 #include <cstddef>
+#include <vector>
 
 namespace CGAL {
 namespace T_spline_fitting {
@@ -33,40 +37,72 @@ std::size_t border_halfedge_count(const TriangleMesh& tm)
   return n;
 }
 
-/// Splits the longest border edge of `tm` at its midpoint and the face on it in two, until the
-/// boundary has `rectangle_map_boundary_vertices` vertices; `tm` must be a disk. Returns the
+/// Splits the longest border edge of every disk component of `tm` whose boundary has fewer than
+/// `rectangle_map_boundary_vertices` vertices at its midpoint (and the face on it in two), until
+/// it has that many. `facts` are the topology facts of `tm` (compute_topology_facts()). Returns the
 /// number of edges split.
 template <typename TriangleMesh, typename VertexPointMap, typename GeomTraits>
-std::size_t split_short_disk_boundary(TriangleMesh& tm, VertexPointMap vpm, const GeomTraits& gt)
+std::size_t split_short_disk_boundaries(TriangleMesh& tm, VertexPointMap vpm, const GeomTraits& gt,
+                                        const Topology_facts& facts)
 {
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
-  std::size_t splits = 0;
-  while(border_halfedge_count(tm) < rectangle_map_boundary_vertices)
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
+  // Components numbered by their first face, as in the facts.
+  auto fcc = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
+  const std::size_t nc = Polygon_mesh_processing::connected_components(tm, fcc);
+  std::vector<std::size_t> order(nc, std::size_t(-1));
+  std::size_t next_index = 0;
+  for(face_descriptor f : faces(tm))
+    if(order[get(fcc, f)] == std::size_t(-1))
+      order[get(fcc, f)] = next_index++;
+  std::vector<halfedge_descriptor> short_loops;
+  auto seen = get(CGAL::dynamic_halfedge_property_t<bool>(), tm);
+  for(halfedge_descriptor h : halfedges(tm))
+    put(seen, h, false);
+  for(halfedge_descriptor h : halfedges(tm))
   {
-    halfedge_descriptor longest = boost::graph_traits<TriangleMesh>::null_halfedge();
-    double longest_length = -1;
-    for(halfedge_descriptor h : halfedges(tm))
+    if(!is_border(h, tm) || get(seen, h))
+      continue;
+    std::size_t length = 0;
+    for(halfedge_descriptor b : halfedges_around_face(h, tm))
     {
-      if(!is_border(h, tm))
-        continue;
-      const double l = CGAL::to_double(gt.compute_squared_distance_3_object()(get(vpm, source(h, tm)),
-                                                                            get(vpm, target(h, tm))));
-      if(l > longest_length)
-      {
-        longest_length = l;
-        longest = h;
-      }
+      put(seen, b, true);
+      ++length;
     }
-    if(longest == boost::graph_traits<TriangleMesh>::null_halfedge())
-      break;
-    const halfedge_descriptor inner = opposite(longest, tm);
-    const auto mid = gt.construct_midpoint_3_object()(get(vpm, source(inner, tm)), get(vpm, target(inner, tm)));
-    // split_edge returns the halfedge into the new vertex, followed in its face by `inner`.
-    const halfedge_descriptor into_new = Euler::split_edge(inner, tm);
-    put(vpm, target(into_new, tm), mid);
-    Euler::split_face(into_new, next(inner, tm), tm);
-    ++splits;
+    const std::size_t c = order[get(fcc, face(opposite(h, tm), tm))];
+    if(length < rectangle_map_boundary_vertices && c < facts.components.size() &&
+       facts.components[c].genus == 0 && facts.components[c].boundary_loops == 1)
+      short_loops.push_back(h);
   }
+  std::size_t splits = 0;
+  for(const halfedge_descriptor loop : short_loops)
+    for(;;)
+    {
+      std::size_t length = 0;
+      halfedge_descriptor longest = loop;
+      double longest_length = -1;
+      for(halfedge_descriptor b : halfedges_around_face(loop, tm))
+      {
+        ++length;
+        const double l = CGAL::to_double(gt.compute_squared_distance_3_object()(get(vpm, source(b, tm)),
+                                                                              get(vpm, target(b, tm))));
+        if(l > longest_length)
+        {
+          longest_length = l;
+          longest = b;
+        }
+      }
+      if(length >= rectangle_map_boundary_vertices)
+        break;
+      const halfedge_descriptor inner = opposite(longest, tm);
+      const auto mid = gt.construct_midpoint_3_object()(get(vpm, source(inner, tm)), get(vpm, target(inner, tm)));
+      // split_edge returns the halfedge into the new vertex, followed in its face by `inner`; the
+      // border halfedges stay on the loop.
+      const halfedge_descriptor into_new = Euler::split_edge(inner, tm);
+      put(vpm, target(into_new, tm), mid);
+      Euler::split_face(into_new, next(inner, tm), tm);
+      ++splits;
+    }
   return splits;
 }
 
