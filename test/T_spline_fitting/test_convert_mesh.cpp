@@ -144,6 +144,17 @@ TEST(ConvertMesh, ComponentsAreFittedOneByOneIntoOneSurface)
   EXPECT_NEAR(again.relative_max_distance_mesh_to_surface, r.result->max_distance_mesh_to_surface,
               0.05 * r.result->max_distance_mesh_to_surface);
   EXPECT_LE(again.max_cell_normal_error, 0.1);
+
+  // The native file holds both components and reads back to the same text.
+  std::ostringstream text;
+  TSF::IO::write_tspline(text, surface);
+  TSF::T_spline_surface<K> back;
+  TSF::Input_problem problem;
+  ASSERT_TRUE(TSF::IO::read_tspline_text(text.str(), "two_tori.tspline", back, problem)) << problem.message();
+  EXPECT_EQ(back.number_of_control_points(), surface.number_of_control_points());
+  std::ostringstream rewritten;
+  TSF::IO::write_tspline(rewritten, back);
+  EXPECT_EQ(rewritten.str(), text.str());
 }
 
 // The parameterization runs on a copy whose vertices copy_face_graph numbers in its own order; the
