@@ -15,6 +15,7 @@
 #include <CGAL/T_spline_fitting/IO/read_polygon_soup.h>
 #include <CGAL/T_spline_fitting/internal/Signed_volume.h>
 #include <CGAL/T_spline_fitting/internal/repair_polygon_soup.h>
+#include <CGAL/T_spline_fitting/internal/face_components.h>
 #include <CGAL/T_spline_fitting/internal/split_short_boundary.h>
 
 #include <CGAL/Bbox_3.h>
@@ -72,16 +73,9 @@ void compute_topology_facts(const TriangleMesh& tm, Topology_facts& facts,
   typedef typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type VPM;
   VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(vertex_point, tm));
 
-  auto fcc = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
-  const std::size_t nc = Polygon_mesh_processing::connected_components(tm, fcc);
-
-  // Renumber components by their first face so that the order does not depend on CGAL internals.
-  std::vector<std::size_t> order(nc, std::size_t(-1));
-  std::size_t next = 0;
-  for(face_descriptor f : faces(tm))
-    if(order[get(fcc, f)] == std::size_t(-1))
-      order[get(fcc, f)] = next++;
-  auto comp = [&](face_descriptor f) { return order[get(fcc, f)]; };
+  const internal::Face_components<TriangleMesh> fc = internal::face_components(tm);
+  const std::size_t nc = fc.count;
+  auto comp = [&](face_descriptor f) { return get(fc.component, f); };
 
   std::vector<Component_facts> cf(nc);
   std::vector<CGAL::Bbox_3> box(nc);

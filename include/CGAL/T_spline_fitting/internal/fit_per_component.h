@@ -12,8 +12,8 @@
 #include <CGAL/T_spline_fitting/Fitting_report.h>
 #include <CGAL/T_spline_fitting/T_spline_surface.h>
 #include <CGAL/T_spline_fitting/internal/disjoint_union.h>
+#include <CGAL/T_spline_fitting/internal/face_components.h>
 
-#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
@@ -37,20 +37,15 @@ void split_connected_components(const TriangleMesh& tm, VertexPointMap vpm, Vert
   typedef CGAL::Surface_mesh<Point> Mesh;
   typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
-  auto fcc = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
-  const std::size_t nc = Polygon_mesh_processing::connected_components(tm, fcc);
-  std::vector<std::size_t> order(nc, std::size_t(-1));
-  std::size_t next = 0;
-  for(face_descriptor f : faces(tm))
-    if(order[get(fcc, f)] == std::size_t(-1))
-      order[get(fcc, f)] = next++;
+  const Face_components<TriangleMesh> fc = face_components(tm);
+  const std::size_t nc = fc.count;
   parts.assign(nc, Mesh());
   input_vertex.assign(nc, std::vector<std::size_t>());
   std::vector<typename Mesh::Vertex_index> copy(num_vertices(tm));
   std::vector<bool> copied(num_vertices(tm), false);
   for(face_descriptor f : faces(tm))
   {
-    const std::size_t c = order[get(fcc, f)];
+    const std::size_t c = get(fc.component, f);
     std::vector<typename Mesh::Vertex_index> corners;
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
     {

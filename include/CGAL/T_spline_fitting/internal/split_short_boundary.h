@@ -10,8 +10,8 @@
 #define CGAL_T_SPLINE_FITTING_INTERNAL_SPLIT_SHORT_BOUNDARY_H
 
 #include <CGAL/T_spline_fitting/Topology_facts.h>
+#include <CGAL/T_spline_fitting/internal/face_components.h>
 
-#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -46,15 +46,7 @@ std::size_t split_short_disk_boundaries(TriangleMesh& tm, VertexPointMap vpm, co
                                         const Topology_facts& facts)
 {
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
-  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
-  // Components numbered by their first face, as in the facts.
-  auto fcc = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
-  const std::size_t nc = Polygon_mesh_processing::connected_components(tm, fcc);
-  std::vector<std::size_t> order(nc, std::size_t(-1));
-  std::size_t next_index = 0;
-  for(face_descriptor f : faces(tm))
-    if(order[get(fcc, f)] == std::size_t(-1))
-      order[get(fcc, f)] = next_index++;
+  const Face_components<TriangleMesh> fc = face_components(tm); // numbered as in the facts
   std::vector<halfedge_descriptor> short_loops;
   auto seen = get(CGAL::dynamic_halfedge_property_t<bool>(), tm);
   for(halfedge_descriptor h : halfedges(tm))
@@ -69,7 +61,7 @@ std::size_t split_short_disk_boundaries(TriangleMesh& tm, VertexPointMap vpm, co
       put(seen, b, true);
       ++length;
     }
-    const std::size_t c = order[get(fcc, face(opposite(h, tm), tm))];
+    const std::size_t c = get(fc.component, face(opposite(h, tm), tm));
     if(length < rectangle_map_boundary_vertices && c < facts.components.size() &&
        facts.components[c].genus == 0 && facts.components[c].boundary_loops == 1)
       short_loops.push_back(h);
