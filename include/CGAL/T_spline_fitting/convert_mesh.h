@@ -86,8 +86,8 @@ Layout_summary summarize_layout(const Conformal_net<TriangleMesh>& net)
   return s;
 }
 
-/// Why a topology is not converted yet, or the empty string if it is (closed of genus >= 1,
-/// disk, annulus; one connected component).
+/// Why a connected component is not converted yet, or the empty string if it is (closed of
+/// genus >= 1, disk, annulus).
 inline std::string unsupported_component(const Component_facts& c)
 {
   if(c.is_closed() && c.genus == 0)
@@ -348,7 +348,6 @@ Fitting_report fit_T_spline_per_component(const TriangleMesh& mesh, T_spline_sur
   const double diagonal = report.input.bbox_diagonal;
   std::vector<T_spline_surface<GeomTraits> > surfaces(n);
   std::vector<const T_spline_surface<GeomTraits>*> joined;
-  std::vector<const Fitting_error*> errors;
   std::vector<Result_summary> summaries;
   std::vector<double> diagonals;
   std::vector<std::string> misses;
@@ -393,6 +392,7 @@ Fitting_report fit_T_spline_per_component(const TriangleMesh& mesh, T_spline_sur
     report.message = "the surfaces of the components could not be joined: " + united.message;
     return report;
   }
+  std::vector<const Fitting_error*> errors; // taken now: report.components no longer grows
   for(const Fitting_report& part : report.components)
     errors.push_back(&part.error);
   report.layout = layout;
