@@ -129,6 +129,35 @@ int run_layout_only(const Options& opt)
     report.add_timing("parameterization", net.structure_seconds);
     report.add_timing("layout", net.figures.seconds);
   }
+  // As in the conversion: a coarse mesh whose own triangles give no layout is laid out refined
+  // within its faces, and the picture shows that refinement.
+  Mesh refined;
+  const Mesh* laid_out = &mesh;
+  if(!net.is_valid() && TSF::internal::remeshing_may_help(net.status) &&
+     report.input.components.front().genus <= TSF::remeshing_max_genus)
+  {
+    TSF::Conformal_net<Mesh> retry;
+    {
+      TSF::internal::Stage_scope<TSF::Default_fitting_visitor> stage(progress, "refinement");
+      TSF::internal::refine_coarse_mesh(mesh, TSF::default_thinning_target, refined);
+      report.add_timing("refinement", stage.finish());
+    }
+    {
+      TSF::internal::Stage_scope<TSF::Default_fitting_visitor> stage(progress, "layout");
+      retry = TSF::compute_conformal_net(refined, TSF::parameters::position_tolerance(opt.position_tolerance));
+      stage.finish();
+      report.add_timing("parameterization", retry.structure_seconds);
+      report.add_timing("layout", retry.figures.seconds);
+    }
+    if(retry.is_valid())
+    {
+      report.notes.push_back("no layout of the input's own triangles could be built (" + net.failure_reason() +
+                             "); this is the layout of a copy refined within its faces (the same surface, " +
+                             std::to_string(refined.number_of_vertices()) + " vertices)");
+      net = std::move(retry);
+      laid_out = &refined;
+    }
+  }
   report.layout = TSF::summarize_layout(net);
   const bool refused = !net.is_valid() && TSF::internal::layout_failure_is_the_inputs(net.status);
   report.status = net.is_valid() ? TSF::Fitting_report::LAYOUT_ONLY
@@ -137,7 +166,7 @@ int run_layout_only(const Options& opt)
     report.message = net.failure_reason();
   std::string message;
   const bool picture = net.complex.is_finalized() &&
-                       TIO::write_layout_SVG(svg_path, net.complex, mesh, net.chart, message,
+                       TIO::write_layout_SVG(svg_path, net.complex, *laid_out, net.chart, message,
                                              TSF::parameters::overwrite(opt.force));
   if(!write_report(report_path, report, opt.force))
     return EXIT_INTERNAL;

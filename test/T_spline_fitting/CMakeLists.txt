@@ -41,7 +41,7 @@ if(TSF_WITH_SANITIZED_TESTS)
 endif()
 
 # The command-line tests run the freshly built programs.
-foreach(t test_tspline_fit_cli test_bad_inputs test_occt_tspline_fit_cli)
+foreach(t test_tspline_fit_cli test_bad_inputs test_occt_tspline_fit_cli test_cgal_datasets)
   if(TARGET ${t})
     add_dependencies(${t} tspline_fit)
   endif()

@@ -150,6 +150,56 @@ TEST(CgalDatasets, CheeseOfGenus133IsRefusedWithAMessage)
   EXPECT_NE(r.message.find("no conformal layout"), std::string::npos) << r.message;
 }
 
+// helmet.off (genus 3, 496 vertices) is a CAD export whose slivers fold every candidate form of
+// its own triangles. A copy refined within its faces is the same surface and has a layout; the
+// conversion fits and measures that copy, and an independent measurement against the input
+// itself finds the same distances.
+TEST(CgalDatasets, HelmetIsConvertedOnACopyRefinedWithinItsFaces)
+{
+  if(!tsf_test::file_exists(TSF_CGAL_DATA_ARCHIVE))
+    GTEST_SKIP() << "CGAL's data archive is absent (install libcgal-demo)";
+  const std::string file = extract_from_cgal_data("data/meshes/helmet.off");
+  ASSERT_FALSE(file.empty());
+  Mesh m;
+  const TSF::Mesh_check_result checked = TSF::read_and_check_mesh(file, m);
+  ASSERT_TRUE(checked.is_valid());
+  ASSERT_EQ(checked.facts.components.front().genus, 3);
+  TSF::T_spline_surface<K> surface;
+  const TSF::Fitting_report refused =
+      TSF::fit_T_spline(m, surface, TSF::parameters::position_tolerance(0.002).parameterization_remeshing(false));
+  EXPECT_EQ(refused.status, TSF::Fitting_report::UNSUPPORTED_INPUT);
+  EXPECT_NE(refused.message.find("no conformal layout"), std::string::npos) << refused.message;
+
+  const TSF::Fitting_report r = TSF::fit_T_spline(m, surface, TSF::parameters::position_tolerance(0.002));
+  ASSERT_TRUE(r.result.has_value()) << r.message;
+  ASSERT_FALSE(r.notes.empty());
+  EXPECT_NE(r.notes.front().find("subdivided into triangles inside it"), std::string::npos) << r.notes.front();
+  EXPECT_EQ(r.input.vertices, checked.facts.vertices) << "the report describes the input, not the copy";
+  EXPECT_EQ(r.error.vertex_distances.size(), m.number_of_vertices());
+  EXPECT_LT(std::max(r.result->max_distance_mesh_to_surface, r.result->max_distance_surface_to_mesh), 0.01);
+  const TSF::Fitting_error again = TSF::measure_fitting_error(m, TSF::make_bezier_patch_complex(surface));
+  // The input's samples are a subset of the copy's surface; both directions are measured on one surface.
+  EXPECT_LE(again.relative_max_distance_mesh_to_surface, 1.05 * r.result->max_distance_mesh_to_surface);
+  EXPECT_NEAR(again.relative_max_distance_surface_to_mesh, r.result->max_distance_surface_to_mesh,
+              0.05 * r.result->max_distance_surface_to_mesh);
+}
+
+// `tspline_fit --layout-only` draws the layout of the same refined copy.
+TEST(CgalDatasets, HelmetsLayoutIsDrawnOnItsRefinedCopy)
+{
+  if(!tsf_test::file_exists(TSF_CGAL_DATA_ARCHIVE))
+    GTEST_SKIP() << "CGAL's data archive is absent (install libcgal-demo)";
+  const std::string file = extract_from_cgal_data("data/meshes/helmet.off");
+  ASSERT_FALSE(file.empty());
+  const std::string dir = tsf_test::scratch_dir(), base = dir + "/helmet";
+  const auto r = tsf_test::run_command(
+      tsf_test::tspline_fit() + " --layout-only --quiet --force '" + file + "' --output '" + base + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(tsf_test::file_exists(base + ".layout.svg"));
+  const std::string report = tsf_test::read_file(base + ".report.json");
+  EXPECT_NE(report.find("this is the layout of a copy refined within its faces"), std::string::npos) << report;
+}
+
 // Three loose disks, one (the second) with obtuse angles across boundary edges: its rectangle map
 // overshoots the rectangle there until those vertices are put back on their sides. Each disk is
 // fitted on its own and the surfaces are joined, one shell per disk.

@@ -16,6 +16,7 @@
 #include <CGAL/T_spline_fitting/mesh_checks.h>
 #include <CGAL/T_spline_fitting/named_parameters.h>
 #include <CGAL/T_spline_fitting/thin_mesh.h>
+#include <CGAL/T_spline_fitting/internal/fit_on_refined_copy.h>
 #include <CGAL/T_spline_fitting/internal/fit_per_component.h>
 #include <CGAL/T_spline_fitting/internal/split_short_boundary.h>
 
@@ -118,9 +119,9 @@ inline std::string unsupported_topology(const Topology_facts& facts)
 
 namespace internal {
 
-/// The chart point of every vertex of `input`, from the net of its thinned version.
+/// The chart point of every vertex of the input, from the net of its thinned or remeshed copy.
 template <typename Mesh, typename Point>
-std::vector<Chart_point> transfer_chart(const Conformal_net<Mesh>& net, const Thinning_correspondence<Point>& map)
+std::vector<Chart_point> transfer_chart(const Conformal_net<Mesh>& net, const Mesh_correspondence<Point>& map)
 {
   std::vector<std::size_t> face_index(net.faces.size());
   for(std::size_t i = 0; i < net.faces.size(); ++i)
@@ -170,15 +171,6 @@ inline bool layout_failure_is_the_inputs(const Conformal_status& status)
 {
   return status.code == Conformal_status::NO_ADMISSIBLE_FORM || status.code == Conformal_status::COLLAPSED ||
          status.code == Conformal_status::DEGENERATE_FACE;
-}
-
-/// The refusal of such a mesh: what failed and what to do.
-inline std::string layout_refusal(const std::string& why)
-{
-  return "no conformal layout of this mesh could be built: " + why +
-         "; its geometry defeats the parameterization (for example sheets pressed flat onto each other, sliver "
-         "faces or long thin protrusions): inspect it (tspline_fit --info), remesh or repair it; if it looks "
-         "sound, please report it";
 }
 
 /// "(x, y, z)" with enough significant digits to tell apart points 0.1% of `diagonal` apart,
@@ -409,9 +401,10 @@ Fitting_report fit_T_spline_per_component(const TriangleMesh& mesh, T_spline_sur
   return report;
 }
 
-// fit_T_spline(); with `split` false (a component already split off), one component only, so that
-// the per-component call does not instantiate itself again.
-template <bool split, typename TriangleMesh, typename GeomTraits, typename NamedParameters>
+// fit_T_spline(); with `split` false (a component already split off), one component only, and
+// with `refine` false (a refined copy already), no further refinement, so that neither call
+// instantiates itself again.
+template <bool split, bool refine, typename TriangleMesh, typename GeomTraits, typename NamedParameters>
 Fitting_report fit_T_spline_impl(const TriangleMesh& mesh, T_spline_surface<GeomTraits>& surface,
                                  const NamedParameters& np)
 {
@@ -457,7 +450,7 @@ Fitting_report fit_T_spline_impl(const TriangleMesh& mesh, T_spline_surface<Geom
             // The part's own maps replace any the caller gave for `mesh`.
             const Named_function_parameters<double, internal_np::position_tolerance_t, NamedParameters> at(tolerance,
                                                                                                           np);
-            return fit_T_spline_impl<false>(part, part_surface,
+            return fit_T_spline_impl<false, refine>(part, part_surface,
                                             at.vertex_point_map(get(CGAL::vertex_point, part))
                                                 .vertex_index_map(get(CGAL::vertex_index, part))
                                                 .face_index_map(get(CGAL::face_index, part)));
@@ -488,12 +481,16 @@ Fitting_report fit_T_spline_impl(const TriangleMesh& mesh, T_spline_surface<Geom
       work_vertex[get(vim, c.first)] = std::size_t(c.second);
   }
   const bool thin = work.number_of_vertices() > threshold && target < work.number_of_vertices();
-  Work_mesh thinned;
-  Thinning_correspondence<Point_3> correspondence;
+  // The mesh the layout is computed on: `work`, or a thinned or remeshed copy of it; then
+  // `copied` holds where the vertices of `work` lie on that copy.
+  Work_mesh thinned, remeshed;
+  Mesh_correspondence<Point_3> copied;
+  const Work_mesh* parameterized = &work;
   if(thin)
   {
     internal::Stage_scope<Default_fitting_visitor> stage(visitor, "thinning");
-    correspondence = thin_mesh(work, target, thinned);
+    copied = thin_mesh(work, target, thinned);
+    parameterized = &thinned;
     report.add_timing("thinning", stage.finish());
     report.notes.push_back("the parameterization used a Garland-Heckbert thinned copy of " +
                            std::to_string(thinned.number_of_vertices()) + " vertices (input above " +
@@ -503,11 +500,56 @@ Fitting_report fit_T_spline_impl(const TriangleMesh& mesh, T_spline_surface<Geom
   Conformal_net<Work_mesh> net;
   {
     internal::Stage_scope<Default_fitting_visitor> stage(visitor, "layout");
-    net = compute_conformal_net(thin ? thinned : work, parameters::position_tolerance(report.position_tolerance));
+    net = compute_conformal_net(*parameterized, parameters::position_tolerance(report.position_tolerance));
     stage.finish();
   }
   report.add_timing("parameterization", net.structure_seconds);
   report.add_timing("layout", net.figures.seconds);
+  // The mesh's own triangles give no layout: convert instead its copy refined within the faces
+  // (the same surface); on that copy, or on a thinned input, lay out a remeshed copy instead.
+  const bool remesh = !net.is_valid() && internal::remeshing_may_help(net.status) &&
+                      choose_parameter(get_parameter(np, internal_np::parameterization_remeshing), true) &&
+                      report.input.components.front().genus <= remeshing_max_genus;
+  if constexpr(refine)
+    if(remesh && !thin)
+    {
+      report.layout = summarize_layout(net);
+      return internal::fit_on_refined_copy(
+          work, work_vertex, net.failure_reason(), target, report, surface, np, visitor,
+          [](const Work_mesh& refined, T_spline_surface<GeomTraits>& refined_surface, const auto& refined_np) {
+            return fit_T_spline_impl<false, false>(refined, refined_surface, refined_np);
+          });
+    }
+  if(remesh)
+  {
+    const std::size_t vertices =
+        (std::min)((std::max)(std::size_t(work.number_of_vertices()), default_remeshing_vertices), target);
+    Conformal_net<Work_mesh> retry;
+    Mesh_correspondence<Point_3> located;
+    {
+      internal::Stage_scope<Default_fitting_visitor> stage(visitor, "remeshing");
+      located = remesh_for_parameterization(work, remeshing_edge_length(work, vertices), remeshed);
+      report.add_timing("remeshing", stage.finish());
+    }
+    if(internal::kept_topology(remeshed, report.input.components.front()))
+    {
+      internal::Stage_scope<Default_fitting_visitor> stage(visitor, "layout");
+      retry = compute_conformal_net(remeshed, parameters::position_tolerance(report.position_tolerance));
+      stage.finish();
+      report.add_timing("parameterization", retry.structure_seconds);
+      report.add_timing("layout", retry.figures.seconds);
+    }
+    if(retry.is_valid())
+    {
+      report.notes.push_back("no layout of the input's own triangles could be built (" + net.failure_reason() +
+                             "); the parameterization used an isotropically remeshed copy of " +
+                             std::to_string(remeshed.number_of_vertices()) +
+                             " vertices; the fit and the measurement use the input");
+      net = std::move(retry);
+      copied = std::move(located);
+      parameterized = &remeshed;
+    }
+  }
   report.layout = summarize_layout(net);
   if(!net.is_valid())
   {
@@ -526,7 +568,8 @@ Fitting_report fit_T_spline_impl(const TriangleMesh& mesh, T_spline_surface<Geom
   std::string refused;
   for(const Conformal_net<Work_mesh>* layout : layouts)
   {
-    const std::vector<Chart_point> work_chart = thin ? internal::transfer_chart(*layout, correspondence) : layout->chart;
+    const std::vector<Chart_point> work_chart =
+        parameterized != &work ? internal::transfer_chart(*layout, copied) : layout->chart;
     std::vector<Chart_point> chart(work_vertex.size());
     for(std::size_t v = 0; v < chart.size(); ++v)
       chart[v] = work_chart[work_vertex[v]];
@@ -582,6 +625,15 @@ Fitting_report fit_T_spline_impl(const TriangleMesh& mesh, T_spline_surface<Geom
 /// in STEP and IGES); `report.components` holds the report of each, and `max_control_points`
 /// applies to each.
 ///
+/// When the mesh's own triangles give no layout (slivers and fans of CAD exports fold every
+/// candidate form), a copy refined within its faces (refine_within_faces(): the same surface, at
+/// least `default_remeshing_vertices` vertices) replaces it for the layout, the fit and the
+/// measurement, and if that copy has no layout either, the layout is computed on an isotropically
+/// remeshed copy of it (remesh_for_parameterization()). The report says so in its notes and
+/// describes the input; the refined surface is kept only if the CAD writers accept it and it is
+/// within 5 times the position tolerance, else the input is refused as before. Genus above
+/// `remeshing_max_genus` is not remeshed.
+///
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles, with outward oriented
 ///         components (read_and_check_mesh() gives such meshes)
 /// \tparam GeomTraits the kernel of the surface
@@ -590,13 +642,14 @@ Fitting_report fit_T_spline_impl(const TriangleMesh& mesh, T_spline_surface<Geom
 /// \param np named parameters: `position_tolerance`, `normal_tolerance`, `max_control_points`,
 ///        `visitor`, `thinning_threshold` (default `default_thinning_threshold`: meshes with more
 ///        vertices are parameterized on a Garland-Heckbert thinned copy, the fit and the measurement
-///        always use `mesh`), `thinning_target` (default `default_thinning_target`), the parameters
+///        always use `mesh`), `thinning_target` (default `default_thinning_target`),
+///        `parameterization_remeshing` (default true: the remeshings above), the parameters
 ///        of compute_conformal_net() and of fit_T_spline_on_layout(), `vertex_point_map`, `geom_traits`
 template <typename TriangleMesh, typename GeomTraits, typename NamedParameters = parameters::Default_named_parameters>
 Fitting_report fit_T_spline(const TriangleMesh& mesh, T_spline_surface<GeomTraits>& surface,
                             const NamedParameters& np = parameters::default_values())
 {
-  return internal::fit_T_spline_impl<true>(mesh, surface, np);
+  return internal::fit_T_spline_impl<true, true>(mesh, surface, np);
 }
 
 } // namespace T_spline_fitting

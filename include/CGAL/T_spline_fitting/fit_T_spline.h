@@ -204,7 +204,7 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
   const double normal_tolerance =
       choose_parameter(get_parameter(np, internal_np::normal_tolerance), parameters::default_normal_tolerance);
   const std::size_t max_control_points =
-      choose_parameter(get_parameter(np, internal_np::max_control_points), std::size_t(200000));
+      choose_parameter(get_parameter(np, internal_np::max_control_points), parameters::default_max_control_points);
   const double fraction = choose_parameter(get_parameter(np, internal_np::refinement_fraction), 0.5);
   const double margin = choose_parameter(get_parameter(np, internal_np::tolerance_margin), 0.9);
   bool estimating = choose_parameter(get_parameter(np, internal_np::estimate_between_measurements), true);

@@ -20,6 +20,7 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <cstddef>
 #include <type_traits>
 
 namespace CGAL {
@@ -82,6 +83,8 @@ inline Default_named_parameters default_values() { return Default_named_paramete
 /// Defaults of the contract (position: fraction of the bounding-box diagonal; normal: |n - n'|).
 constexpr double default_position_tolerance = 0.002;
 constexpr double default_normal_tolerance = 0.1;
+/// The cap on control points when none is given.
+constexpr std::size_t default_max_control_points = 200000;
 
 // Free functions that start a chain: every CGAL parameter and every parameter of this package.
 #ifndef DOXYGEN_RUNNING

@@ -9,12 +9,12 @@
 #ifndef CGAL_T_SPLINE_FITTING_THIN_MESH_H
 #define CGAL_T_SPLINE_FITTING_THIN_MESH_H
 
+#include <CGAL/T_spline_fitting/Mesh_correspondence.h>
 #include <CGAL/T_spline_fitting/named_parameters.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
-#include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_simplification/Edge_collapse_visitor_base.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Bounded_normal_change_filter.h>
@@ -35,17 +35,14 @@ constexpr std::size_t default_thinning_threshold = 60000;
 /// Vertex count the thinning aims at.
 constexpr std::size_t default_thinning_target = 30000;
 
-/// Where every input vertex lies on the thinned mesh.
+/// Where every input vertex lies on the thinned mesh: `location` is the closest point of the
+/// thinned mesh near the vertex's surviving vertex.
 template <typename Point>
-struct Thinning_correspondence
+struct Thinning_correspondence : Mesh_correspondence<Point>
 {
   typedef CGAL::Surface_mesh<Point> Mesh;
   /// Per input vertex (by index): the thinned-mesh vertex its collapses ended in.
   std::vector<typename Mesh::Vertex_index> surviving_vertex;
-  /// Per input vertex: the closest point of the thinned mesh near its surviving vertex.
-  std::vector<Polygon_mesh_processing::Face_location<Mesh, double> > location;
-  /// Largest distance between an input vertex and its location (in model units).
-  double max_distance = 0;
 };
 
 namespace internal {
@@ -94,7 +91,6 @@ Thinning_correspondence<Point> thin_mesh(const CGAL::Surface_mesh<Point>& input,
                                          const NamedParameters& np = parameters::default_values())
 {
   namespace SMS = Surface_mesh_simplification;
-  namespace PMP = Polygon_mesh_processing;
   typedef CGAL::Surface_mesh<Point> Mesh;
   typedef typename Mesh::Vertex_index Vertex;
   typedef typename Mesh::Face_index Face;
@@ -186,14 +182,7 @@ Thinning_correspondence<Point> thin_mesh(const CGAL::Surface_mesh<Point>& input,
       best_point = global.first;
       best = CGAL::to_double(CGAL::squared_distance(p, global.first));
     }
-    // The projection lies in the triangle; clamp round-off so the location is inside.
-    auto loc = PMP::locate_in_face(best_point, best_face, thinned, CGAL::parameters::geom_traits(gt));
-    double sum = 0;
-    for(auto& b : loc.second)
-      sum += (b = (std::max)(b, 0.0));
-    for(auto& b : loc.second)
-      b /= sum;
-    result.location[std::size_t(v)] = loc;
+    result.location[std::size_t(v)] = internal::clamped_face_location(best_point, best_face, thinned, gt);
     result.max_distance = (std::max)(result.max_distance, std::sqrt(best));
   }
   return result;

@@ -48,3 +48,5 @@ CGAL_TSF_add_named_parameter(directional_refinement_t, directional_refinement, d
 CGAL_TSF_add_named_parameter(thinning_threshold_t, thinning_threshold, thinning_threshold)
 // Pipeline: the vertex count the thinning aims at (std::size_t).
 CGAL_TSF_add_named_parameter(thinning_target_t, thinning_target, thinning_target)
+// Pipeline: whether a mesh whose own triangles give no layout is parameterized on a remeshed copy (bool).
+CGAL_TSF_add_named_parameter(parameterization_remeshing_t, parameterization_remeshing, parameterization_remeshing)

@@ -1,0 +1,152 @@
+// Copyright (c) 2026 CGAL T_spline_fitting contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The conversion of a coarse mesh whose own triangles give no layout (the slivers and fans of CAD
+// exports fold every candidate form): its copy refined within the faces is the same surface, point
+// for point, and replaces it for the whole conversion (refine_within_faces()).
+
+#ifndef CGAL_T_SPLINE_FITTING_INTERNAL_FIT_ON_REFINED_COPY_H
+#define CGAL_T_SPLINE_FITTING_INTERNAL_FIT_ON_REFINED_COPY_H
+
+#include <CGAL/T_spline_fitting/Conformal_status.h>
+#include <CGAL/T_spline_fitting/Fitting_report.h>
+#include <CGAL/T_spline_fitting/Fitting_visitor.h>
+#include <CGAL/T_spline_fitting/T_spline_surface.h>
+#include <CGAL/T_spline_fitting/bezier_patch_complex_from_T_spline.h>
+#include <CGAL/T_spline_fitting/mesh_checks.h>
+#include <CGAL/T_spline_fitting/named_parameters.h>
+#include <CGAL/T_spline_fitting/remesh_for_parameterization.h>
+#include <CGAL/T_spline_fitting/IO/internal/validate_patch_complex.h>
+#include <CGAL/T_spline_fitting/internal/layout_refusal.h>
+
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace T_spline_fitting {
+namespace internal {
+
+/// Whether the layout failed on the mesh's own triangles (every candidate form folds), so that a
+/// refined or remeshed copy of the same surface may have one. (A face without area stays one in
+/// a copy refined within the faces.)
+inline bool remeshing_may_help(const Conformal_status& status)
+{
+  return status.code == Conformal_status::NO_ADMISSIBLE_FORM;
+}
+
+/// Whether `remeshed`, a copy of a one-component input of topology `input`, kept its topology.
+template <typename Mesh>
+bool kept_topology(const Mesh& remeshed, const Component_facts& input)
+{
+  Topology_facts facts;
+  compute_topology_facts(remeshed, facts);
+  return facts.components.size() == 1 && facts.components.front().genus == input.genus &&
+         facts.components.front().boundary_loops == input.boundary_loops;
+}
+
+/// Why the conversion of a refined copy of a coarse input is not kept, or "": no surface, a
+/// surface the CAD writers refuse, or one farther from the mesh than 5 times the tolerance.
+template <typename GeomTraits>
+std::string refined_fit_failure(const Fitting_report& r, const T_spline_surface<GeomTraits>& surface)
+{
+  if(!r.result)
+  {
+    const std::string why = layout_refusal_reason(r.message);
+    return why.empty() ? r.message : "it has no layout either: " + why;
+  }
+  std::string why;
+  if(!IO::internal::validate_patch_complex(make_bezier_patch_complex(surface), why))
+    return "its surface cannot be exported: " + why;
+  const double distance = (std::max)(r.result->max_distance_mesh_to_surface, r.result->max_distance_surface_to_mesh);
+  if(distance > 5 * r.position_tolerance)
+    return "its best surface is " + std::to_string(100 * distance) + "% of the diagonal from the mesh";
+  return std::string();
+}
+
+/// refine_within_faces() of a coarse `mesh` into `refined`, with twice its vertices, at least
+/// `default_remeshing_vertices` and at most `max_vertices`; returns the refined vertex of every
+/// vertex of `mesh`.
+template <typename Point>
+std::vector<typename CGAL::Surface_mesh<Point>::Vertex_index>
+refine_coarse_mesh(const CGAL::Surface_mesh<Point>& mesh, std::size_t max_vertices, CGAL::Surface_mesh<Point>& refined)
+{
+  const std::size_t vertices =
+      (std::min)((std::max)(2 * std::size_t(mesh.number_of_vertices()), default_remeshing_vertices), max_vertices);
+  return refine_within_faces(mesh, remeshing_edge_length(mesh, vertices), refined);
+}
+
+/// Converts `work`, the Surface_mesh copy of a one-component input whose layout failed (`why`),
+/// by `fit_one(refined, surface, np)` on its copy refined within the faces, and returns that
+/// report as the input's: its topology facts, faceting and timings, the per-vertex errors of the
+/// input's own vertices (`work_vertex` takes an input vertex to its vertex of `work`). If that
+/// conversion is not worth keeping (refined_fit_failure()), `surface` is cleared and `report` is
+/// returned as a refusal that says what was tried.
+template <typename Work_mesh, typename GeomTraits, typename NamedParameters, typename Visitor, typename Fit_one>
+Fitting_report fit_on_refined_copy(const Work_mesh& work, const std::vector<std::size_t>& work_vertex,
+                                   const std::string& why, std::size_t max_vertices, Fitting_report report,
+                                   T_spline_surface<GeomTraits>& surface, const NamedParameters& np,
+                                   Visitor& visitor, Fit_one fit_one)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  Work_mesh refined;
+  std::vector<typename Work_mesh::Vertex_index> refined_vertex;
+  {
+    Stage_scope<Default_fitting_visitor> stage(visitor, "refinement");
+    refined_vertex = refine_coarse_mesh(work, max_vertices, refined);
+    report.add_timing("refinement", stage.finish());
+  }
+  // A loop that runs away on such a copy stops at 1.5 control points per vertex of it (anchor.off
+  // reached 34555 on 18459 vertices in 224 s, and then its surface could not be exported; the
+  // CAD parts that do converge in position, couplingdown and turbine, need 1.3 and 1.1).
+  const std::size_t cap = (std::min)(
+      choose_parameter(get_parameter(np, internal_np::max_control_points), parameters::default_max_control_points),
+      3 * std::size_t(refined.number_of_vertices()) / 2);
+  Fitting_report inner = fit_one(refined, surface,
+                                 np.vertex_point_map(get(CGAL::vertex_point, refined))
+                                     .vertex_index_map(get(CGAL::vertex_index, refined))
+                                     .face_index_map(get(CGAL::face_index, refined))
+                                     .max_control_points(cap));
+  for(const auto& t : inner.timings_s)
+    report.add_timing(t.first, t.second);
+  const std::string refined_size = std::to_string(refined.number_of_vertices()) + " vertices";
+  // Only a surface the writers can deliver, near the mesh, is worth more than the refusal.
+  const std::string failed = refined_fit_failure(inner, surface);
+  if(!failed.empty())
+  {
+    surface = T_spline_surface<GeomTraits>();
+    report.status = Fitting_report::UNSUPPORTED_INPUT;
+    report.message =
+        layout_refusal(why + "; a copy refined within its faces (" + refined_size + ") was tried: " + failed);
+    return report;
+  }
+  inner.timings_s = report.timings_s;
+  inner.input = report.input;
+  inner.faceting = report.faceting;
+  inner.notes.insert(inner.notes.begin(), "no layout of the input's own triangles could be built (" + why +
+                                              "); every face was subdivided into triangles inside it (the same "
+                                              "surface, " + refined_size +
+                                              "), and the layout, the fit and the measurement used that refinement");
+  // The per-vertex errors of the input's own vertices, which the refinement kept.
+  auto of_input = [&](std::vector<double>& values) {
+    if(values.size() != refined.number_of_vertices())
+      return;
+    std::vector<double> kept(work_vertex.size());
+    for(std::size_t v = 0; v < kept.size(); ++v)
+      kept[v] = values[std::size_t(refined_vertex[work_vertex[v]])];
+    values.swap(kept);
+  };
+  of_input(inner.error.vertex_distances);
+  of_input(inner.error.vertex_normal_errors);
+  return inner;
+}
+
+} // namespace internal
+} // namespace T_spline_fitting
+} // namespace CGAL
+
+#endif // CGAL_T_SPLINE_FITTING_INTERNAL_FIT_ON_REFINED_COPY_H
