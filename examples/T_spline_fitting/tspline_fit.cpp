@@ -121,14 +121,7 @@ int run_layout_only(const Options& opt)
                               std::to_string(report.input.components.size()) + " connected components (the conversion "
                               "takes them all); split it, e.g. with CGAL::Polygon_mesh_processing::split_connected_components");
 
-  TSF::Conformal_net<Mesh> net;
-  {
-    TSF::internal::Stage_scope<TSF::Default_fitting_visitor> stage(progress, "layout");
-    net = TSF::compute_conformal_net(mesh, TSF::parameters::position_tolerance(opt.position_tolerance));
-    stage.finish();
-    report.add_timing("parameterization", net.structure_seconds);
-    report.add_timing("layout", net.figures.seconds);
-  }
+  TSF::Conformal_net<Mesh> net = TSF::internal::timed_conformal_net(mesh, progress, report);
   // As in the conversion: a coarse mesh whose own triangles give no layout is laid out refined
   // within its faces, and the picture shows that refinement.
   Mesh refined;
@@ -136,19 +129,12 @@ int run_layout_only(const Options& opt)
   if(!net.is_valid() && TSF::internal::remeshing_may_help(net.status) &&
      report.input.components.front().genus <= TSF::remeshing_max_genus)
   {
-    TSF::Conformal_net<Mesh> retry;
     {
       TSF::internal::Stage_scope<TSF::Default_fitting_visitor> stage(progress, "refinement");
       TSF::internal::refine_coarse_mesh(mesh, TSF::default_thinning_target, refined);
       report.add_timing("refinement", stage.finish());
     }
-    {
-      TSF::internal::Stage_scope<TSF::Default_fitting_visitor> stage(progress, "layout");
-      retry = TSF::compute_conformal_net(refined, TSF::parameters::position_tolerance(opt.position_tolerance));
-      stage.finish();
-      report.add_timing("parameterization", retry.structure_seconds);
-      report.add_timing("layout", retry.figures.seconds);
-    }
+    TSF::Conformal_net<Mesh> retry = TSF::internal::timed_conformal_net(refined, progress, report);
     if(retry.is_valid())
     {
       report.notes.push_back("no layout of the input's own triangles could be built (" + net.failure_reason() +

@@ -164,6 +164,19 @@ inline double distance_between(const std::array<double, 3>& a, const std::array<
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
+/// compute_conformal_net() of `mesh` at the report's position tolerance, timed as the stage
+/// "layout" of `visitor`, its times added to `report`.
+template <typename Mesh>
+Conformal_net<Mesh> timed_conformal_net(const Mesh& mesh, Default_fitting_visitor& visitor, Fitting_report& report)
+{
+  Stage_scope<Default_fitting_visitor> stage(visitor, "layout");
+  Conformal_net<Mesh> net = compute_conformal_net(mesh, parameters::position_tolerance(report.position_tolerance));
+  stage.finish();
+  report.add_timing("parameterization", net.structure_seconds);
+  report.add_timing("layout", net.figures.seconds);
+  return net;
+}
+
 /// Whether a failed conformal structure is due to the mesh's geometry rather than to a stage:
 /// no candidate form fits a layout, the conformal factor collapses (long protrusions) or a face
 /// has no area. Such meshes are refused as not supported (exit 2), not reported as our failure.
@@ -497,14 +510,7 @@ Fitting_report fit_T_spline_impl(const TriangleMesh& mesh, T_spline_surface<Geom
                            std::to_string(threshold) + "); the fit and the measurement use the full input");
   }
 
-  Conformal_net<Work_mesh> net;
-  {
-    internal::Stage_scope<Default_fitting_visitor> stage(visitor, "layout");
-    net = compute_conformal_net(*parameterized, parameters::position_tolerance(report.position_tolerance));
-    stage.finish();
-  }
-  report.add_timing("parameterization", net.structure_seconds);
-  report.add_timing("layout", net.figures.seconds);
+  Conformal_net<Work_mesh> net = internal::timed_conformal_net(*parameterized, visitor, report);
   // The mesh's own triangles give no layout: convert instead its copy refined within the faces
   // (the same surface); on that copy, or on a thinned input, lay out a remeshed copy instead.
   const bool remesh = !net.is_valid() && internal::remeshing_may_help(net.status) &&
@@ -532,13 +538,7 @@ Fitting_report fit_T_spline_impl(const TriangleMesh& mesh, T_spline_surface<Geom
       report.add_timing("remeshing", stage.finish());
     }
     if(internal::kept_topology(remeshed, report.input.components.front()))
-    {
-      internal::Stage_scope<Default_fitting_visitor> stage(visitor, "layout");
-      retry = compute_conformal_net(remeshed, parameters::position_tolerance(report.position_tolerance));
-      stage.finish();
-      report.add_timing("parameterization", retry.structure_seconds);
-      report.add_timing("layout", retry.figures.seconds);
-    }
+      retry = internal::timed_conformal_net(remeshed, visitor, report);
     if(retry.is_valid())
     {
       report.notes.push_back("no layout of the input's own triangles could be built (" + net.failure_reason() +
