@@ -189,9 +189,10 @@ TEST(CgalDatasets, HelmetsLayoutIsDrawnOnItsRefinedCopy)
 {
   if(!tsf_test::file_exists(TSF_CGAL_DATA_ARCHIVE))
     GTEST_SKIP() << "CGAL's data archive is absent (install libcgal-demo)";
+  // The scratch folder is emptied when it is made: make it before extracting into it.
+  const std::string dir = tsf_test::scratch_dir(), base = dir + "/helmet";
   const std::string file = extract_from_cgal_data("data/meshes/helmet.off");
   ASSERT_FALSE(file.empty());
-  const std::string dir = tsf_test::scratch_dir(), base = dir + "/helmet";
   const auto r = tsf_test::run_command(
       tsf_test::tspline_fit() + " --layout-only --quiet --force '" + file + "' --output '" + base + "'", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
