@@ -33,10 +33,11 @@
 namespace CGAL {
 namespace T_spline_fitting {
 
-/// Vertex count a remeshing for the parameterization aims at, at least (or the input's, if larger).
+/// The fewest vertices a refined or remeshed copy for the parameterization is given.
 constexpr std::size_t default_remeshing_vertices = 10000;
 /// Meshes of higher genus are not remeshed: the layout's cost grows with the genus (2g forms and a
-/// lattice of dimension 2g), and on a remeshed copy of cheese.off (genus 133) it took minutes.
+/// lattice of dimension 2g): on a refined copy of cheese.off (genus 133) it had not finished after 4
+/// minutes.
 constexpr long remeshing_max_genus = 16;
 /// Dihedral angle (degrees) above which an edge is a crease the remeshing keeps.
 constexpr double remeshing_crease_angle = 60;
