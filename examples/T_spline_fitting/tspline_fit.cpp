@@ -126,8 +126,7 @@ int run_layout_only(const Options& opt)
   // within its faces, and the picture shows that refinement.
   Mesh refined;
   const Mesh* laid_out = &mesh;
-  if(!net.is_valid() && TSF::internal::remeshing_may_help(net.status) &&
-     report.input.components.front().genus <= TSF::remeshing_max_genus)
+  if(!net.is_valid() && TSF::internal::remeshing_may_help(net.status, report.input.components.front().genus))
   {
     {
       TSF::internal::Stage_scope<TSF::Default_fitting_visitor> stage(progress, "refinement");
@@ -137,8 +136,8 @@ int run_layout_only(const Options& opt)
     TSF::Conformal_net<Mesh> retry = TSF::internal::timed_conformal_net(refined, progress, report);
     if(retry.is_valid())
     {
-      report.notes.push_back("no layout of the input's own triangles could be built (" + net.failure_reason() +
-                             "); this is the layout of a copy refined within its faces (the same surface, " +
+      report.notes.push_back(TSF::internal::own_layout_failure(net.failure_reason()) +
+                             "; this is the layout of a copy refined within its faces (the same surface, " +
                              std::to_string(refined.number_of_vertices()) + " vertices)");
       net = std::move(retry);
       laid_out = &refined;

@@ -513,9 +513,9 @@ Fitting_report fit_T_spline_impl(const TriangleMesh& mesh, T_spline_surface<Geom
   Conformal_net<Work_mesh> net = internal::timed_conformal_net(*parameterized, visitor, report);
   // The mesh's own triangles give no layout: convert instead its copy refined within the faces
   // (the same surface); on that copy, or on a thinned input, lay out a remeshed copy instead.
-  const bool remesh = !net.is_valid() && internal::remeshing_may_help(net.status) &&
-                      choose_parameter(get_parameter(np, internal_np::parameterization_remeshing), true) &&
-                      report.input.components.front().genus <= remeshing_max_genus;
+  const bool remesh = !net.is_valid() &&
+                      internal::remeshing_may_help(net.status, report.input.components.front().genus) &&
+                      choose_parameter(get_parameter(np, internal_np::parameterization_remeshing), true);
   if constexpr(refine)
     if(remesh && !thin)
     {
@@ -541,8 +541,8 @@ Fitting_report fit_T_spline_impl(const TriangleMesh& mesh, T_spline_surface<Geom
       retry = internal::timed_conformal_net(remeshed, visitor, report);
     if(retry.is_valid())
     {
-      report.notes.push_back("no layout of the input's own triangles could be built (" + net.failure_reason() +
-                             "); the parameterization used an isotropically remeshed copy of " +
+      report.notes.push_back(internal::own_layout_failure(net.failure_reason()) +
+                             "; the parameterization used an isotropically remeshed copy of " +
                              std::to_string(remeshed.number_of_vertices()) +
                              " vertices; the fit and the measurement use the input");
       net = std::move(retry);

@@ -30,12 +30,12 @@ namespace CGAL {
 namespace T_spline_fitting {
 namespace internal {
 
-/// Whether the layout failed on the mesh's own triangles (every candidate form folds), so that a
-/// refined or remeshed copy of the same surface may have one. (A face without area stays one in
-/// a copy refined within the faces.)
-inline bool remeshing_may_help(const Conformal_status& status)
+/// Whether the layout of a mesh of genus `genus` failed on its own triangles (every candidate form
+/// folds), so that a refined or remeshed copy of the same surface may have one, at a cost that
+/// `remeshing_max_genus` bounds. (A face without area stays one in a copy refined within the faces.)
+inline bool remeshing_may_help(const Conformal_status& status, long genus)
 {
-  return status.code == Conformal_status::NO_ADMISSIBLE_FORM;
+  return status.code == Conformal_status::NO_ADMISSIBLE_FORM && genus <= remeshing_max_genus;
 }
 
 /// Whether `remeshed`, a copy of a one-component input of topology `input`, kept its topology.
@@ -127,8 +127,8 @@ Fitting_report fit_on_refined_copy(const Work_mesh& work, const std::vector<std:
   inner.timings_s = report.timings_s;
   inner.input = report.input;
   inner.faceting = report.faceting;
-  inner.notes.insert(inner.notes.begin(), "no layout of the input's own triangles could be built (" + why +
-                                              "); every face was subdivided into triangles inside it (the same "
+  inner.notes.insert(inner.notes.begin(), own_layout_failure(why) +
+                                              "; every face was subdivided into triangles inside it (the same "
                                               "surface, " + refined_size +
                                               "), and the layout, the fit and the measurement used that refinement");
   // The per-vertex errors of the input's own vertices, which the refinement kept.

@@ -23,6 +23,12 @@ inline std::string layout_refusal(const std::string& why)
   return layout_refusal_start + why + layout_refusal_advice;
 }
 
+/// The start of a note on a mesh converted or laid out on a copy: why its own triangles did not do.
+inline std::string own_layout_failure(const std::string& why)
+{
+  return "no layout of the input's own triangles could be built (" + why + ")";
+}
+
 /// The `why` of a message made by layout_refusal(), or "" for any other message.
 inline std::string layout_refusal_reason(const std::string& message)
 {
