@@ -1,6 +1,7 @@
 // The disk rectangle map: exact on planar rectangles (the cotangent Laplacian reproduces linear
 // maps), modulus 1 on a hemisphere with 4 symmetric corners (O(h), with Richardson extrapolation),
-// the reciprocal check |M M~ - 1| shrinking under refinement, ears, given corners, scans, refusals.
+// the reciprocal check |M M~ - 1| shrinking under refinement, ears, given corners, the narrow ends
+// of a strip, scans, refusals.
 #include <CGAL/T_spline_fitting/disk_rectangle_map.h>
 #include <CGAL/T_spline_fitting/mesh_checks.h>
 
@@ -71,6 +72,18 @@ TEST(DiskRectangleMap, GivenCornersSwapTheSides)
   EXPECT_NEAR(given.modulus * automatic.modulus, 1.0, 1e-10);
   std::array<Mesh::Vertex_index, 4> wrong = {{automatic.corners[0], automatic.corners[2], automatic.corners[1], automatic.corners[3]}};
   EXPECT_EQ(TSF::disk_rectangle_map(m, TSF::parameters::rectangle_corners(wrong)).status.code, TSF::Conformal_status::WRONG_TOPOLOGY);
+}
+
+TEST(DiskRectangleMap, AStripsNarrowEndsKeepTheirTwoCorners)
+{
+  // Each end (width 1) is narrower than the window of the turning sum (1/40 of the boundary, 2.05),
+  // so its two corners make one peak of pi; they must stay two corners, not one corner at each end
+  // and two in the middle of the long sides (which squeezes the ends to points).
+  const Mesh m = tsf_test::make_rectangle(40.0, 1.0, 80, 2);
+  const auto r = TSF::disk_rectangle_map(m);
+  EXPECT_EQ(r.corner_rule, TSF::Corner_rule::GEOMETRIC);
+  expect_exact_rectangle(m, r);
+  EXPECT_TRUE(std::abs(r.modulus - 40.0) < 1e-6 || std::abs(r.modulus - 1.0 / 40.0) < 1e-9) << r.modulus;
 }
 
 TEST(DiskRectangleMap, EarTrianglesAreSplit)

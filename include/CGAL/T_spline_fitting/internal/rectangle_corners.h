@@ -7,7 +7,8 @@
 // same sum weighted by a hat function (a sharp corner makes the plain sum a plateau). Missing corners are put
 // at the arc-length middle of the longest remaining gap; a boundary without any corner gets four
 // corners at equal arc length from its most turning point. Both rules keep the corners far apart,
-// so that no side is a single edge and no corner is squeezed between two others.
+// so that no side is a single edge and no corner is squeezed between two others. A strip's end
+// narrower than the window gives one peak of about pi, which is split into its two corners.
 
 #ifndef CGAL_T_SPLINE_FITTING_INTERNAL_RECTANGLE_CORNERS_H
 #define CGAL_T_SPLINE_FITTING_INTERNAL_RECTANGLE_CORNERS_H
@@ -56,6 +57,58 @@ inline std::vector<double> boundary_turning(const Indexed_triangle_mesh& m, cons
   return t;
 }
 
+/// The two corners of a narrow end (a strip's end cap narrower than the window) merge into one
+/// peak of about pi. Such a peak is split in two, each the vertex of most turning within 1/8 of
+/// the window, the second at least a quarter of the window from the first and two edges away,
+/// both turning by at least half the threshold; a round cap, whose turning is spread, stays one
+/// corner. Without the split a strip's ends become single corners and the middle of its long
+/// sides the others, and the map squeezes the ends to points.
+inline void split_narrow_ends(const Boundary_loop& loop, const std::vector<double>& turning,
+                              const std::vector<double>& smoothed, double window, double threshold,
+                              std::vector<std::size_t>& chosen)
+{
+  const std::size_t n = loop.vertices.size();
+  const double L = loop.length;
+  std::vector<double> fine(n, 0.0);
+  for(std::size_t i = 0; i < n; ++i)
+    for(std::size_t j = 0; j < n; ++j)
+      if(cyclic_distance(loop.arc[i], loop.arc[j], L) <= window / 8)
+        fine[i] += turning[j];
+  auto steps = [&](std::size_t a, std::size_t b) {
+    const std::size_t d = a > b ? a - b : b - a;
+    return (std::min)(d, n - d);
+  };
+  const std::vector<std::size_t> peaks = chosen;
+  for(std::size_t peak : peaks)
+  {
+    if(chosen.size() == 4)
+      break;
+    if(smoothed[peak] < 2 * threshold)
+      continue;
+    auto best_within_window = [&](auto admissible) {
+      std::size_t best = n;
+      for(std::size_t j = 0; j < n; ++j)
+        if(cyclic_distance(loop.arc[j], loop.arc[peak], L) <= window && admissible(j) &&
+           (best == n || fine[j] > fine[best]))
+          best = j;
+      return best;
+    };
+    const std::size_t first = best_within_window([](std::size_t) { return true; });
+    const std::size_t second = best_within_window([&](std::size_t j) {
+      if(cyclic_distance(loop.arc[j], loop.arc[first], L) < window / 4 || steps(j, first) < 2)
+        return false;
+      for(std::size_t k : chosen)
+        if(k != peak && steps(j, k) < 2)
+          return false;
+      return true;
+    });
+    if(second == n || fine[first] < threshold / 2 || fine[second] < threshold / 2)
+      continue;
+    *std::find(chosen.begin(), chosen.end(), peak) = first;
+    chosen.push_back(second);
+  }
+}
+
 inline Chosen_corners choose_rectangle_corners(const Indexed_triangle_mesh& m, const Boundary_loop& loop)
 {
   Chosen_corners c;
@@ -93,6 +146,7 @@ inline Chosen_corners choose_rectangle_corners(const Indexed_triangle_mesh& m, c
     if(far)
       chosen.push_back(i);
   }
+  split_narrow_ends(loop, turning, c.smoothed_turning, window, threshold, chosen);
   auto nearest_to_arc = [&](double s) {
     s = std::fmod(s + L, L);
     std::size_t best = 0;
