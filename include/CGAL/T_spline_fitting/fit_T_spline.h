@@ -337,7 +337,7 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
   marking.distance_target = margin * tolerance;
   marking.normal_target = margin * normal_tolerance;
   marking.fraction = fraction;
-  double first_score = 0, best_position_score = 0, best_normal_score = 0;
+  double first_score = 0, best_position_score = 0, best_normal_score = 0, shown_progress = 0;
   int stagnant_rounds = 0;
   // A loop whose control points grow this many times over in measured rounds without lowering
   // either missed error has run away (folds and distance corrections feeding each other): it
@@ -437,8 +437,12 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
       control_points_at_progress = round.control_points;
     best_position_score = std::min(best_position_score, position_score);
     best_normal_score = std::min(best_normal_score, normal_score);
+    // Progress: how far the score has come down on a log scale from the first round, or, for a fit
+    // whose score is stuck (a mesh defect, a feature the data cannot resolve), how near the
+    // stagnation stop is; never shown going back.
     const double done = first_score > 1 && score > 1 ? std::log(first_score / score) / std::log(first_score) : 1.0;
-    if(!visitor.progress(std::min(0.99, std::max(0.0, done))))
+    shown_progress = std::max({shown_progress, done, double(stagnant_rounds) / max_stagnant_rounds});
+    if(!visitor.progress(std::min(0.99, std::max(0.0, shown_progress))))
     {
       result.rounds.push_back(round);
       result.message = "cancelled by the visitor";
