@@ -1,6 +1,7 @@
 // Every mesh of CGAL's own datasets (Debian libcgal-demo): the checks end with a valid repaired
 // mesh or a refusal with a message, never a crash; a few well-known models have known topology.
-// elk, a coarse genus-1 mesh whose fit runs away, stops soon after its best surface; cheese, of
+// elk, a coarse genus-1 mesh whose fit runs away, stops soon after its best surface; ALSTOM's CAD
+// parts are fitted on their own triangles or on refined copies; cheese, of
 // genus 133, is refused with a message instead of hanging in the choice of its form.
 // blobby_3cc, three loose disks, is fitted one disk at a time into one surface.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -110,7 +111,10 @@ TEST(CgalDatasets, ElksRunawayFitStopsSoonAndKeepsItsBestSurface)
   Mesh m;
   ASSERT_TRUE(TSF::read_and_check_mesh(file, m).is_valid());
   TSF::T_spline_surface<K> surface;
-  const TSF::Fitting_report r = TSF::fit_T_spline(m, surface, TSF::parameters::position_tolerance(0.002));
+  // On its own triangles (by default the conversion then tries a copy refined within its faces,
+  // which comes within the position tolerance; see AlstomsCadPartsAreFittedOnTheirOwnOrOnRefinedCopies).
+  const TSF::Fitting_report r =
+      TSF::fit_T_spline(m, surface, TSF::parameters::position_tolerance(0.002).parameterization_remeshing(false));
   ASSERT_TRUE(r.result.has_value()) << r.message;
   EXPECT_FALSE(r.result->converged);
   EXPECT_NE(r.message.find("stayed above 2 times its best"), std::string::npos) << r.message;
@@ -182,6 +186,44 @@ TEST(CgalDatasets, HelmetIsConvertedOnACopyRefinedWithinItsFaces)
   EXPECT_LE(again.relative_max_distance_mesh_to_surface, 1.05 * r.result->max_distance_mesh_to_surface);
   EXPECT_NEAR(again.relative_max_distance_surface_to_mesh, r.result->max_distance_surface_to_mesh,
               0.05 * r.result->max_distance_surface_to_mesh);
+}
+
+// ALSTOM_TEST4.off: six small CAD parts (36 to 518 vertices). Part 2 is a strip of 34 triangles
+// whose ends are narrower than the window that finds the rectangle's corners; with one corner at
+// each end its fit flew 1276 diagonals away, with both corners of each end it converges on its
+// own triangles. Part 5 (87 vertices) ends 7% from the mesh on its own triangles, and its copy
+// refined within the faces comes within the tolerance.
+TEST(CgalDatasets, AlstomsCadPartsAreFittedOnTheirOwnOrOnRefinedCopies)
+{
+  if(!tsf_test::file_exists(TSF_CGAL_DATA_ARCHIVE))
+    GTEST_SKIP() << "CGAL's data archive is absent (install libcgal-demo)";
+  const std::string file = extract_from_cgal_data("data/meshes/ALSTOM_TEST4.off");
+  ASSERT_FALSE(file.empty());
+  Mesh m;
+  const TSF::Mesh_check_result checked = TSF::read_and_check_mesh(file, m);
+  ASSERT_TRUE(checked.is_valid());
+  ASSERT_EQ(checked.facts.components.size(), 6u);
+  TSF::T_spline_surface<K> surface;
+  const TSF::Fitting_report r = TSF::fit_T_spline(m, surface, TSF::parameters::position_tolerance(0.002));
+  ASSERT_TRUE(r.result.has_value()) << r.message;
+  ASSERT_EQ(r.components.size(), 6u);
+  EXPECT_LT(std::max(r.result->max_distance_mesh_to_surface, r.result->max_distance_surface_to_mesh), 0.01);
+
+  const TSF::Fitting_report& strip = r.components[1];
+  ASSERT_EQ(strip.input.vertices, 36u);
+  EXPECT_EQ(strip.status, TSF::Fitting_report::CONVERGED) << strip.message;
+  ASSERT_TRUE(strip.layout.has_value());
+  EXPECT_GT(strip.layout->details.at("aspect_ratio_max").as_number(), 20) << "the strip maps onto a long rectangle";
+
+  const TSF::Fitting_report& part = r.components[4];
+  ASSERT_EQ(part.input.vertices, 87u);
+  ASSERT_TRUE(part.result.has_value()) << part.message;
+  ASSERT_FALSE(part.notes.empty());
+  EXPECT_NE(part.notes.front().find("the fit on the input's own triangles ended"), std::string::npos)
+      << part.notes.front();
+  EXPECT_EQ(part.error.vertex_distances.size(), 87u) << "the per-vertex errors are the input's";
+  EXPECT_LE(std::max(part.result->max_distance_mesh_to_surface, part.result->max_distance_surface_to_mesh),
+            0.002 * checked.facts.bbox_diagonal / checked.facts.components[4].bbox_diagonal);
 }
 
 // `tspline_fit --layout-only` draws the layout of the same refined copy.

@@ -27,6 +27,7 @@
 #include <array>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -516,16 +517,25 @@ Fitting_report fit_T_spline_impl(const TriangleMesh& mesh, T_spline_surface<Geom
   const bool remesh = !net.is_valid() &&
                       internal::remeshing_may_help(net.status, report.input.components.front().genus) &&
                       choose_parameter(get_parameter(np, internal_np::parameterization_remeshing), true);
-  if constexpr(refine)
-    if(remesh && !thin)
-    {
-      report.layout = summarize_layout(net);
+  auto fit_on_refined_copy = [&](const std::string& lead, double to_beat) {
+    if constexpr(refine)
       return internal::fit_on_refined_copy(
-          work, work_vertex, net.failure_reason(), target, report, surface, np, visitor,
+          work, work_vertex, lead, to_beat, target, report, surface, np, visitor,
           [](const Work_mesh& refined, T_spline_surface<GeomTraits>& refined_surface, const auto& refined_np) {
             return fit_T_spline_impl<false, false>(refined, refined_surface, refined_np);
           });
-    }
+    return std::string("a copy is not refined again");
+  };
+  if(refine && remesh && !thin)
+  {
+    report.layout = summarize_layout(net);
+    const std::string why = net.failure_reason();
+    const std::string failed =
+        fit_on_refined_copy(internal::own_layout_failure(why), std::numeric_limits<double>::infinity());
+    if(!failed.empty())
+      return stop(Fitting_report::UNSUPPORTED_INPUT, internal::layout_refusal(why + "; " + failed));
+    return report;
+  }
   if(remesh)
   {
     const std::size_t vertices =
@@ -610,7 +620,22 @@ Fitting_report fit_T_spline_impl(const TriangleMesh& mesh, T_spline_surface<Geom
                          (fit.message.empty() ? std::string() : "; " + fit.message));
   if(fit.converged)
     return stop(Fitting_report::CONVERGED, fit.message);
-  return stop(Fitting_report::NOT_CONVERGED, fit.message + internal::tolerance_miss_explanation(report, surface));
+  report.status = Fitting_report::NOT_CONVERGED;
+  report.message = fit.message + internal::tolerance_miss_explanation(report, surface);
+  // The position tolerance missed: the copy refined within the faces is tried, and kept if it is
+  // better by the rule that picks the best surface of a fit (face_scan's copy comes closer but
+  // folds a cell).
+  if(refine && !thin && internal::refinement_may_help_fit(report, work.number_of_vertices(), target) &&
+     choose_parameter(get_parameter(np, internal_np::parameterization_remeshing), true))
+  {
+    const double distance = internal::largest_distance(report);
+    const std::string lead =
+        "the fit on the input's own triangles ended " + internal::percent_of_diagonal(distance) + " from it";
+    const std::string failed = fit_on_refined_copy(lead, 0.99 * internal::miss_score(report));
+    if(!failed.empty())
+      report.notes.push_back(lead + "; " + failed + "; the fit on the input was kept");
+  }
+  return report;
 }
 
 } // namespace internal
@@ -631,7 +656,10 @@ Fitting_report fit_T_spline_impl(const TriangleMesh& mesh, T_spline_surface<Geom
 /// measurement, and if that copy has no layout either, the layout is computed on an isotropically
 /// remeshed copy of it (remesh_for_parameterization()). The report says so in its notes and
 /// describes the input; the refined surface is kept only if the CAD writers accept it and it is
-/// within 5 times the position tolerance, else the input is refused as before. Genus above
+/// within 5 times the position tolerance, else the input is refused as before. When the fit on the
+/// input's own triangles misses the position tolerance, and the copy would have at least twice
+/// its vertices, the copy is converted too and kept if it is
+/// better (the product of the factors by which it misses the tolerances). Genus above
 /// `remeshing_max_genus` is not remeshed.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles, with outward oriented

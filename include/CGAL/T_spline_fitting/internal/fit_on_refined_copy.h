@@ -1,9 +1,11 @@
 // Copyright (c) 2026 CGAL T_spline_fitting contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The conversion of a coarse mesh whose own triangles give no layout (the slivers and fans of CAD
-// exports fold every candidate form): its copy refined within the faces is the same surface, point
-// for point, and replaces it for the whole conversion (refine_within_faces()).
+// The conversion of a coarse mesh on its copy refined within the faces, which is the same surface,
+// point for point, and replaces it for the whole conversion (refine_within_faces()): when the
+// mesh's own triangles give no layout (the slivers and fans of CAD exports fold every candidate
+// form), or when the fit on them ends far from the mesh (too few vertices for the surface, or a
+// chart folded on long faces).
 
 #ifndef CGAL_T_SPLINE_FITTING_INTERNAL_FIT_ON_REFINED_COPY_H
 #define CGAL_T_SPLINE_FITTING_INTERNAL_FIT_ON_REFINED_COPY_H
@@ -23,6 +25,9 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <iomanip>
+#include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -38,6 +43,40 @@ inline bool remeshing_may_help(const Conformal_status& status, long genus)
   return status.code == Conformal_status::NO_ADMISSIBLE_FORM && genus <= remeshing_max_genus;
 }
 
+/// The larger of the two distances of a report's surface, relative to the diagonal.
+inline double largest_distance(const Fitting_report& r)
+{
+  return r.result ? (std::max)(r.result->max_distance_mesh_to_surface, r.result->max_distance_surface_to_mesh)
+                  : std::numeric_limits<double>::infinity();
+}
+
+/// The product of the factors by which a report's surface misses the two tolerances, as the
+/// best-surface rule of fit_T_spline_on_layout() scores it (infinite without a surface).
+inline double miss_score(const Fitting_report& r)
+{
+  if(!r.result)
+    return std::numeric_limits<double>::infinity();
+  return (std::max)(1.0, largest_distance(r) / r.position_tolerance) *
+         (std::max)(1.0, r.result->max_cell_normal_error / r.normal_tolerance);
+}
+
+inline std::string percent_of_diagonal(double distance)
+{
+  std::ostringstream out;
+  out << std::setprecision(3) << 100 * distance << "% of the diagonal";
+  return out.str();
+}
+
+/// Whether the fit of a one-component input of `vertices` vertices that ended in `r` missed the
+/// position tolerance, and its copy refined within the faces would have at least twice its vertices
+/// (at most `max_vertices`) and a genus that `remeshing_max_genus` allows. A coarse mesh may hold
+/// no better fit (too few vertices for the surface, or a chart folded on its long faces).
+inline bool refinement_may_help_fit(const Fitting_report& r, std::size_t vertices, std::size_t max_vertices)
+{
+  return r.result && largest_distance(r) > r.position_tolerance && 2 * vertices <= max_vertices &&
+         r.input.components.size() == 1 && r.input.components.front().genus <= remeshing_max_genus;
+}
+
 /// Whether `remeshed`, a copy of a one-component input of topology `input`, kept its topology.
 template <typename Mesh>
 bool kept_topology(const Mesh& remeshed, const Component_facts& input)
@@ -49,9 +88,10 @@ bool kept_topology(const Mesh& remeshed, const Component_facts& input)
 }
 
 /// Why the conversion of a refined copy of a coarse input is not kept, or "": no surface, a
-/// surface the CAD writers refuse, or one farther from the mesh than 5 times the tolerance.
+/// surface the CAD writers refuse, one farther from the mesh than 5 times the tolerance, or one
+/// whose miss_score() is not below `to_beat`.
 template <typename GeomTraits>
-std::string refined_fit_failure(const Fitting_report& r, const T_spline_surface<GeomTraits>& surface)
+std::string refined_fit_failure(const Fitting_report& r, const T_spline_surface<GeomTraits>& surface, double to_beat)
 {
   if(!r.result)
   {
@@ -61,9 +101,16 @@ std::string refined_fit_failure(const Fitting_report& r, const T_spline_surface<
   std::string why;
   if(!IO::internal::validate_patch_complex(make_bezier_patch_complex(surface), why))
     return "its surface cannot be exported: " + why;
-  const double distance = (std::max)(r.result->max_distance_mesh_to_surface, r.result->max_distance_surface_to_mesh);
+  const double distance = largest_distance(r);
   if(distance > 5 * r.position_tolerance)
-    return "its best surface is " + std::to_string(100 * distance) + "% of the diagonal from the mesh";
+    return "its best surface is " + percent_of_diagonal(distance) + " from the mesh";
+  if(miss_score(r) >= to_beat)
+  {
+    std::ostringstream out;
+    out << "its best surface was no better (" << percent_of_diagonal(distance) << " from the mesh, cell normal error "
+        << std::setprecision(3) << r.result->max_cell_normal_error << ")";
+    return out.str();
+  }
   return std::string();
 }
 
@@ -79,17 +126,19 @@ refine_coarse_mesh(const CGAL::Surface_mesh<Point>& mesh, std::size_t max_vertic
   return refine_within_faces(mesh, remeshing_edge_length(mesh, vertices), refined);
 }
 
-/// Converts `work`, the Surface_mesh copy of a one-component input whose layout failed (`why`),
-/// by `fit_one(refined, surface, np)` on its copy refined within the faces, and returns that
-/// report as the input's: its topology facts, faceting and timings, the per-vertex errors of the
-/// input's own vertices (`work_vertex` takes an input vertex to its vertex of `work`). If that
-/// conversion is not worth keeping (refined_fit_failure()), `surface` is cleared and `report` is
-/// returned as a refusal that says what was tried.
+/// Converts `work`, the Surface_mesh copy of a one-component input, by `fit_one(refined, surface, np)`
+/// on its copy refined within the faces. If that conversion is worth keeping (refined_fit_failure();
+/// its miss_score() must be below `to_beat`),
+/// `report` becomes its report as the input's: the input's topology facts, faceting and timings
+/// (those in `report` and the copy's), the per-vertex errors of the input's own vertices
+/// (`work_vertex` takes an input vertex to its vertex of `work`), and a first note that starts
+/// with `lead`, why the copy was converted; returns "". Otherwise returns what the copy gave;
+/// `surface` is as it was, and so is `report` but for the time spent, added to its timings.
 template <typename Work_mesh, typename GeomTraits, typename NamedParameters, typename Visitor, typename Fit_one>
-Fitting_report fit_on_refined_copy(const Work_mesh& work, const std::vector<std::size_t>& work_vertex,
-                                   const std::string& why, std::size_t max_vertices, Fitting_report report,
-                                   T_spline_surface<GeomTraits>& surface, const NamedParameters& np,
-                                   Visitor& visitor, Fit_one fit_one)
+std::string fit_on_refined_copy(const Work_mesh& work, const std::vector<std::size_t>& work_vertex,
+                                const std::string& lead, double to_beat, std::size_t max_vertices, Fitting_report& report,
+                                T_spline_surface<GeomTraits>& surface, const NamedParameters& np, Visitor& visitor,
+                                Fit_one fit_one)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
@@ -106,7 +155,8 @@ Fitting_report fit_on_refined_copy(const Work_mesh& work, const std::vector<std:
   const std::size_t cap = (std::min)(
       choose_parameter(get_parameter(np, internal_np::max_control_points), parameters::default_max_control_points),
       3 * std::size_t(refined.number_of_vertices()) / 2);
-  Fitting_report inner = fit_one(refined, surface,
+  T_spline_surface<GeomTraits> refined_surface;
+  Fitting_report inner = fit_one(refined, refined_surface,
                                  np.vertex_point_map(get(CGAL::vertex_point, refined))
                                      .vertex_index_map(get(CGAL::vertex_index, refined))
                                      .face_index_map(get(CGAL::face_index, refined))
@@ -114,23 +164,16 @@ Fitting_report fit_on_refined_copy(const Work_mesh& work, const std::vector<std:
   for(const auto& t : inner.timings_s)
     report.add_timing(t.first, t.second);
   const std::string refined_size = std::to_string(refined.number_of_vertices()) + " vertices";
-  // Only a surface the writers can deliver, near the mesh, is worth more than the refusal.
-  const std::string failed = refined_fit_failure(inner, surface);
+  // Only a surface the writers can deliver, near the mesh, is worth more than what the caller has.
+  const std::string failed = refined_fit_failure(inner, refined_surface, to_beat);
   if(!failed.empty())
-  {
-    surface = T_spline_surface<GeomTraits>();
-    report.status = Fitting_report::UNSUPPORTED_INPUT;
-    report.message =
-        layout_refusal(why + "; a copy refined within its faces (" + refined_size + ") was tried: " + failed);
-    return report;
-  }
+    return "a copy refined within its faces (" + refined_size + ") was tried: " + failed;
   inner.timings_s = report.timings_s;
   inner.input = report.input;
   inner.faceting = report.faceting;
-  inner.notes.insert(inner.notes.begin(), own_layout_failure(why) +
-                                              "; every face was subdivided into triangles inside it (the same "
-                                              "surface, " + refined_size +
-                                              "), and the layout, the fit and the measurement used that refinement");
+  inner.notes.insert(inner.notes.begin(), lead + "; every face was subdivided into triangles inside it (the same "
+                                                 "surface, " + refined_size +
+                                                 "), and the layout, the fit and the measurement used that refinement");
   // The per-vertex errors of the input's own vertices, which the refinement kept.
   auto of_input = [&](std::vector<double>& values) {
     if(values.size() != refined.number_of_vertices())
@@ -142,7 +185,9 @@ Fitting_report fit_on_refined_copy(const Work_mesh& work, const std::vector<std:
   };
   of_input(inner.error.vertex_distances);
   of_input(inner.error.vertex_normal_errors);
-  return inner;
+  report = std::move(inner);
+  surface = std::move(refined_surface);
+  return std::string();
 }
 
 } // namespace internal
