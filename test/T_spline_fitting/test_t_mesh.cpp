@@ -398,6 +398,33 @@ TEST(TMesh, MidpointSplitsSnapToANeighboursLine)
   }
 }
 
+TEST(TMesh, MidpointSplitsSnapToALayoutVertexAcrossGluings)
+{
+  // Three rectangles stacked by their glued sides; the top side of the third is glued to two
+  // rectangles side by side, which puts a layout vertex (a T-junction) at x = 2049 there. The bottom cell's midpoint, 2048,
+  // continued through the gluings would end one tick beside that vertex, and the closure would
+  // leave a sliver one tick wide up the whole stack: the split is made at 2049 instead.
+  typedef TSF::Rectangle_complex Rc;
+  Rc c(test_unit);
+  for(int i = 0; i < 3; ++i)
+    c.add_rectangle(4096, 1024);
+  c.add_rectangle(2049, 1024);
+  c.add_rectangle(2047, 1024);
+  c.glue(Rc::Side_interval{0, Rc::TOP, 0, 4096}, Rc::Side_interval{1, Rc::BOTTOM, 0, 4096});
+  c.glue(Rc::Side_interval{1, Rc::TOP, 0, 4096}, Rc::Side_interval{2, Rc::BOTTOM, 0, 4096});
+  c.glue(Rc::Side_interval{2, Rc::TOP, 0, 2049}, Rc::Side_interval{3, Rc::BOTTOM, 0, 2049});
+  c.glue(Rc::Side_interval{2, Rc::TOP, 2049, 4096}, Rc::Side_interval{4, Rc::BOTTOM, 0, 2047});
+  c.glue(Rc::Side_interval{3, Rc::RIGHT, 0, 1024}, Rc::Side_interval{4, Rc::LEFT, 0, 1024});
+  const TSF::Check_result finalized = c.finalize();
+  ASSERT_TRUE(finalized.ok) << finalized.message;
+  Mesh m;
+  ASSERT_TRUE(m.initialize(c, std::vector<std::vector<Length>>(5), std::vector<std::vector<Length>>(5)).ok);
+  const std::size_t bottom = m.locate_cell(0, std::array<Length, 2>{{100, 100}}, TSF::Direction{{1, 1}});
+  ASSERT_EQ(m.split_cells_at_midpoints({{bottom, 1}}), 1u);
+  const std::size_t left = m.locate_cell(0, std::array<Length, 2>{{100, 100}}, TSF::Direction{{1, 1}});
+  EXPECT_EQ(m.cell(left).box.x1, 2049);
+}
+
 TEST(TMesh, APinwheelPartitionIsATMesh)
 {
   // Cells that no straight cut separates: the T-mesh is built from them as they are.

@@ -477,18 +477,75 @@ private:
     const Box& b = cells_[c].box;
     const Length lo = b.lo(axis), hi = b.hi(axis), mid = lo + (hi - lo) / 2;
     Length best = mid, gap = std::max<Length>(1, (hi - lo) / 64) + 1;
+    auto consider = [&](Length x) {
+      if(x > lo && x < hi && std::abs(x - mid) < gap)
+      {
+        best = x;
+        gap = std::abs(x - mid);
+      }
+    };
     for(std::size_t d : cells_next_to({c}))
-    {
-      if(d == c || !cells_[d].alive || cells_[d].rectangle != cells_[c].rectangle)
-        continue;
-      for(const Length x : {cells_[d].box.lo(axis), cells_[d].box.hi(axis)})
-        if(x > lo && x < hi && std::abs(x - mid) < gap)
-        {
-          best = x;
-          gap = std::abs(x - mid);
-        }
-    }
+      if(d != c && cells_[d].alive && cells_[d].rectangle == cells_[c].rectangle)
+        for(const Length x : {cells_[d].box.lo(axis), cells_[d].box.hi(axis)})
+          consider(x);
+    for(const Length x : layout_vertices_along_line(cells_[c].rectangle, axis, mid))
+      consider(x);
     return best;
+  }
+
+  // Where the line {p[axis] = at} of rectangle r, continued across glued sides in both
+  // directions, passes by layout vertices: their coordinates along `axis` in r's chart. The
+  // closure extends a line through the gluings, so a split line far from a layout vertex of
+  // another rectangle can land one tick beside it there (eight at 0.1%: a midpoint in rectangle 10
+  // ran on through rectangle 6 to one tick from a vertex on the far side of rectangle 5), and the
+  // element between them is a sliver whose edges CAD readers merge.
+  std::vector<Length> layout_vertices_along_line(std::size_t r, int axis, Length at) const
+  {
+    typedef Rectangle_complex Rc;
+    std::vector<Length> result;
+    const int across = axis, along = 1 - axis;
+    for(const int sign : {1, -1})
+    {
+      std::size_t rect = r;
+      Chart_map to_r;
+      Lattice_point p{{0, 0}};
+      p[across] = at;
+      Direction d{{0, 0}};
+      d[along] = sign;
+      for(int hop = 0; hop < 16; ++hop)
+      {
+        const int a = d[0] != 0 ? 0 : 1, x = 1 - a; // travel and line coordinates in rect's chart
+        const Rc::Side exit = a == 1 ? (d[1] > 0 ? Rc::TOP : Rc::BOTTOM) : (d[0] > 0 ? Rc::RIGHT : Rc::LEFT);
+        const Rc::Side entry = Rc::Side((int(exit) + 2) % 4);
+        auto side_level = [&](Rc::Side s) -> Length {
+          return s == Rc::TOP ? complex_.height(rect) : s == Rc::RIGHT ? complex_.width(rect) : 0;
+        };
+        for(const Rc::Side side : {entry, exit})
+          for(std::size_t g : complex_.side_segments(rect, side))
+            for(const Length e : {complex_.segment(g).lo, complex_.segment(g).hi})
+            {
+              Lattice_point q;
+              q[x] = e;
+              q[a] = side_level(side);
+              result.push_back(to_r(q)[across]);
+            }
+        Lattice_point out = p;
+        out[a] = side_level(exit);
+        const Rc::Segment* crossed = nullptr;
+        for(std::size_t g : complex_.side_segments(rect, exit))
+          if(complex_.segment(g).lo < out[x] && out[x] < complex_.segment(g).hi)
+            crossed = &complex_.segment(g);
+        if(crossed == nullptr || !crossed->glued)
+          break;
+        p = crossed->map(out);
+        d = crossed->map.rotate(d);
+        to_r = crossed->map.inverse().then(to_r);
+        rect = complex_.segment(crossed->partner).rectangle;
+        if(rect == r)
+          break;
+      }
+    }
+    return result;
   }
 
   // Splits cell c at the (snapped) midpoint of x (axes bit 1: by a vertical line), of y (bit 2)
