@@ -59,21 +59,16 @@ inline std::vector<double> boundary_turning(const Indexed_triangle_mesh& m, cons
 
 /// The two corners of a narrow end (a strip's end cap narrower than the window) merge into one
 /// peak of about pi. Such a peak is split in two, each the vertex of most turning within 1/8 of
-/// the window, the second at least a quarter of the window from the first and two edges away,
-/// both turning by at least half the threshold; a round cap, whose turning is spread, stays one
-/// corner. Without the split a strip's ends become single corners and the middle of its long
+/// the window (`fine`), the second at least a quarter of the window from the first and two edges
+/// away, both turning by at least half the threshold; a round cap, whose turning is spread, stays
+/// one corner. Without the split a strip's ends become single corners and the middle of its long
 /// sides the others, and the map squeezes the ends to points.
-inline void split_narrow_ends(const Boundary_loop& loop, const std::vector<double>& turning,
+inline void split_narrow_ends(const Boundary_loop& loop, const std::vector<double>& fine,
                               const std::vector<double>& smoothed, double window, double threshold,
                               std::vector<std::size_t>& chosen)
 {
   const std::size_t n = loop.vertices.size();
   const double L = loop.length;
-  std::vector<double> fine(n, 0.0);
-  for(std::size_t i = 0; i < n; ++i)
-    for(std::size_t j = 0; j < n; ++j)
-      if(cyclic_distance(loop.arc[i], loop.arc[j], L) <= window / 8)
-        fine[i] += turning[j];
   auto steps = [&](std::size_t a, std::size_t b) {
     const std::size_t d = a > b ? a - b : b - a;
     return (std::min)(d, n - d);
@@ -116,7 +111,7 @@ inline Chosen_corners choose_rectangle_corners(const Indexed_triangle_mesh& m, c
   const double L = loop.length, window = L / 40, separation = L / 20, threshold = M_PI / 3;
   const std::vector<double> turning = boundary_turning(m, loop);
   c.smoothed_turning.assign(n, 0.0);
-  std::vector<double> peaked(n, 0.0);
+  std::vector<double> peaked(n, 0.0), fine(n, 0.0);
   for(std::size_t i = 0; i < n; ++i)
     for(std::size_t j = 0; j < n; ++j)
     {
@@ -125,6 +120,8 @@ inline Chosen_corners choose_rectangle_corners(const Indexed_triangle_mesh& m, c
       {
         c.smoothed_turning[i] += turning[j];
         peaked[i] += turning[j] * (1 - d / window);
+        if(d <= window / 8)
+          fine[i] += turning[j];
       }
     }
 
@@ -146,7 +143,7 @@ inline Chosen_corners choose_rectangle_corners(const Indexed_triangle_mesh& m, c
     if(far)
       chosen.push_back(i);
   }
-  split_narrow_ends(loop, turning, c.smoothed_turning, window, threshold, chosen);
+  split_narrow_ends(loop, fine, c.smoothed_turning, window, threshold, chosen);
   auto nearest_to_arc = [&](double s) {
     s = std::fmod(s + L, L);
     std::size_t best = 0;
