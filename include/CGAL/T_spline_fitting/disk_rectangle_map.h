@@ -12,6 +12,7 @@
 #include <CGAL/T_spline_fitting/Conformal_status.h>
 #include <CGAL/T_spline_fitting/named_parameters.h>
 #include <CGAL/T_spline_fitting/internal/disk_like_mesh.h>
+#include <CGAL/T_spline_fitting/internal/monotone_side.h>
 #include <CGAL/T_spline_fitting/internal/rectangle_corners.h>
 #include <CGAL/T_spline_fitting/internal/sparse_laplacian_solver.h>
 
@@ -59,6 +60,7 @@ struct Disk_rectangle_map
   std::size_t flipped_faces_off_boundary = 0;       ///< of those, faces without a boundary vertex
   std::size_t negative_cotangent_weights = 0;
   std::size_t clamped_vertices = 0; ///< vertices whose image overshot the rectangle, put back on its sides
+  std::size_t reordered_side_vertices = 0; ///< border vertices moved along their side to put it in order
   double solve_seconds = 0;
   internal::Mesh_indexing<TriangleMesh> indexing;
 };
@@ -204,6 +206,19 @@ Disk_rectangle_map<TriangleMesh> disk_rectangle_map(const TriangleMesh& tm,
       v[x] = std::min(1., std::max(0., v[x]));
       ++r.clamped_vertices;
     }
+  // Along each side the free coordinate (v on sides A and C, u on B and D) is put in order
+  // (internal/monotone_side.h).
+  for(int k = 0; k < 4; ++k)
+  {
+    std::vector<double>& free = k % 2 == 0 ? v : u;
+    const std::vector<std::size_t> side = side_vertices(k);
+    std::vector<double> t;
+    for(std::size_t x : side)
+      t.push_back(free[x]);
+    r.reordered_side_vertices += internal::make_side_monotone(t);
+    for(std::size_t i = 0; i < side.size(); ++i)
+      free[side[i]] = t[i];
+  }
 
   std::vector<std::complex<double> > image(m.nv);
   for(std::size_t x = 0; x < m.nv; ++x)
