@@ -16,6 +16,7 @@
 #ifndef CGAL_T_SPLINE_FITTING_INTERNAL_MONOTONE_SIDE_H
 #define CGAL_T_SPLINE_FITTING_INTERNAL_MONOTONE_SIDE_H
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
