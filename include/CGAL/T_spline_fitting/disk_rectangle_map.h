@@ -168,23 +168,21 @@ Disk_rectangle_map<TriangleMesh> disk_rectangle_map(const TriangleMesh& tm,
     r.corners[k] = d.indexing.vertices[loop.vertices[p[k]]];
 
   // side k runs from corner k to corner k+1, both included
-  auto side_vertices = [&](int k) {
-    std::vector<std::size_t> s;
+  std::array<std::vector<std::size_t>, 4> sides;
+  for(std::size_t k = 0; k < 4; ++k)
     for(std::size_t i = p[k];; i = (i + 1) % n)
     {
-      s.push_back(loop.vertices[i]);
+      sides[k].push_back(loop.vertices[i]);
       if(i == p[(k + 1) % 4]) break;
     }
-    return s;
-  };
   CGAL::Real_timer timer;
   timer.start();
   std::vector<double> u(m.nv, 0.0), v(m.nv, 0.0);
   std::vector<bool> fixed_u(m.nv, false), fixed_v(m.nv, false);
-  for(std::size_t x : side_vertices(0)) { fixed_u[x] = true; u[x] = 0; }
-  for(std::size_t x : side_vertices(2)) { fixed_u[x] = true; u[x] = 1; }
-  for(std::size_t x : side_vertices(1)) { fixed_v[x] = true; v[x] = 0; }
-  for(std::size_t x : side_vertices(3)) { fixed_v[x] = true; v[x] = 1; }
+  for(std::size_t x : sides[0]) { fixed_u[x] = true; u[x] = 0; }
+  for(std::size_t x : sides[2]) { fixed_u[x] = true; u[x] = 1; }
+  for(std::size_t x : sides[1]) { fixed_v[x] = true; v[x] = 0; }
+  for(std::size_t x : sides[3]) { fixed_v[x] = true; v[x] = 1; }
   if(!internal::solve_dirichlet(m, d.weights.weight, fixed_u, u, solver) ||
      !internal::solve_dirichlet(m, d.weights.weight, fixed_v, v, solver))
   {
@@ -211,7 +209,7 @@ Disk_rectangle_map<TriangleMesh> disk_rectangle_map(const TriangleMesh& tm,
   for(int k = 0; k < 4; ++k)
   {
     std::vector<double>& free = k % 2 == 0 ? v : u;
-    const std::vector<std::size_t> side = side_vertices(k);
+    const std::vector<std::size_t>& side = sides[std::size_t(k)];
     std::vector<double> t;
     for(std::size_t x : side)
       t.push_back(free[x]);
