@@ -126,14 +126,17 @@ int run_layout_only(const Options& opt)
   // within its faces, and the picture shows that refinement.
   Mesh refined;
   const Mesh* laid_out = &mesh;
+  std::string not_refined;
   if(!net.is_valid() && TSF::internal::remeshing_may_help(net.status, report.input.components.front().genus))
   {
     {
       TSF::internal::Stage_scope<TSF::Default_fitting_visitor> stage(progress, "refinement");
-      TSF::internal::refine_coarse_mesh(mesh, TSF::default_thinning_target, refined);
+      TSF::internal::refine_coarse_mesh(mesh, TSF::default_thinning_target, refined, not_refined);
       report.add_timing("refinement", stage.finish());
     }
-    TSF::Conformal_net<Mesh> retry = TSF::internal::timed_conformal_net(refined, progress, report);
+    TSF::Conformal_net<Mesh> retry;
+    if(not_refined.empty())
+      retry = TSF::internal::timed_conformal_net(refined, progress, report);
     if(retry.is_valid())
     {
       report.notes.push_back(TSF::internal::own_layout_failure(net.failure_reason()) +
@@ -148,7 +151,8 @@ int run_layout_only(const Options& opt)
   report.status = net.is_valid() ? TSF::Fitting_report::LAYOUT_ONLY
                                  : refused ? TSF::Fitting_report::UNSUPPORTED_INPUT : TSF::Fitting_report::FAILED;
   if(!net.is_valid())
-    report.message = net.failure_reason();
+    report.message =
+        net.failure_reason() + (not_refined.empty() ? std::string() : "; it is not refined within its faces: " + not_refined);
   std::string message;
   const bool picture = net.complex.is_finalized() &&
                        TIO::write_layout_SVG(svg_path, net.complex, *laid_out, net.chart, message,

@@ -261,6 +261,36 @@ void expect_measured_surface(const std::string& file, std::size_t rectangles)
 // motorcycle-graph layout, and their closure runs through the seams' shifts around the surface;
 // the fit starts from one cell per rectangle instead and gives a measured surface (before: no
 // surface, "the initial T-mesh cannot be made analysis-suitable").
+// A stray vertex (one vertex of a torus of 288 moved 10^3 diameters away) gives needle faces.
+// The mesh's own triangles have no layout, and the copy refined within the faces, which used to
+// take 18 s and 0.5 GB here (and all the memory 10 times farther away), is not made: the input is
+// refused at once, and the message names the edge.
+TEST(ConvertMesh, AStrayVertexIsNamedInsteadOfRefined)
+{
+  Mesh torus;
+  const int nu = 24, nv = 12;
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < nv; ++j)
+    {
+      const double a = 2 * CGAL_PI * i / nu, b = 2 * CGAL_PI * j / nv;
+      torus.add_vertex(K::Point_3((1 + 0.4 * std::cos(b)) * std::cos(a), (1 + 0.4 * std::cos(b)) * std::sin(a),
+                                  0.4 * std::sin(b)));
+    }
+  auto at = [&](int i, int j) { return Mesh::Vertex_index(Mesh::size_type((i % nu) * nv + j % nv)); };
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < nv; ++j)
+    {
+      torus.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      torus.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  torus.point(at(0, 5)) = K::Point_3(1000, 0, 0);
+  TSF::T_spline_surface<K> surface;
+  const TSF::Fitting_report r = TSF::fit_T_spline(torus, surface);
+  EXPECT_EQ(r.status, TSF::Fitting_report::UNSUPPORTED_INPUT) << r.message;
+  EXPECT_NE(r.message.find("not refined within its faces: its longest edge"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("(1e+03 0 0)"), std::string::npos) << r.message;
+}
+
 TEST(ConvertMesh, GenusThreeGetsAMeasuredSurface) { expect_measured_surface("3holes.off", 24); }
 
 // fertility's initial T-mesh keeps crossing extensions of crease ends; the fit's refinements remove them.

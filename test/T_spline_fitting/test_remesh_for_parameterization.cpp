@@ -109,3 +109,19 @@ TEST(RemeshForParameterization, KeepsTheTopologyAndLocatesEveryInputVertex)
     }
   }
 }
+
+// Refining an edge far longer than the target length cuts the faces beside it into needles,
+// whose remeshing takes time and memory without bound: such a mesh is refused, and the message
+// gives the edge's ends. A regular coarse mesh is not.
+TEST(RemeshingRefusal, NamesAnEdgeFarLongerThanTheTargetLength)
+{
+  Mesh torus = coarse_torus();
+  const double length = TSF::remeshing_edge_length(torus, 3000);
+  EXPECT_EQ(TSF::remeshing_refusal(torus, length), "");
+  torus.point(*torus.vertices().begin()) = K::Point_3(1000, 0, 0);
+  const double stretched = TSF::remeshing_edge_length(torus, 3000);
+  const std::string why = TSF::remeshing_refusal(torus, stretched);
+  EXPECT_NE(why.find("(1e+03 0 0)"), std::string::npos) << why;
+  EXPECT_NE(why.find("times the target edge length"), std::string::npos) << why;
+}
+

@@ -536,18 +536,22 @@ Fitting_report fit_T_spline_impl(const TriangleMesh& mesh, T_spline_surface<Geom
       return stop(Fitting_report::UNSUPPORTED_INPUT, internal::layout_refusal(why + "; " + failed));
     return report;
   }
+  std::string not_remeshed; // why the input was not remeshed for the layout
   if(remesh)
   {
     const std::size_t vertices =
         (std::min)((std::max)(std::size_t(work.number_of_vertices()), default_remeshing_vertices), target);
+    const double length = remeshing_edge_length(work, vertices);
+    not_remeshed = remeshing_refusal(work, length);
     Conformal_net<Work_mesh> retry;
     Mesh_correspondence<Point_3> located;
+    if(not_remeshed.empty())
     {
       internal::Stage_scope<Default_fitting_visitor> stage(visitor, "remeshing");
-      located = remesh_for_parameterization(work, remeshing_edge_length(work, vertices), remeshed);
+      located = remesh_for_parameterization(work, length, remeshed);
       report.add_timing("remeshing", stage.finish());
     }
-    if(internal::kept_topology(remeshed, report.input.components.front()))
+    if(not_remeshed.empty() && internal::kept_topology(remeshed, report.input.components.front()))
       retry = internal::timed_conformal_net(remeshed, visitor, report);
     if(retry.is_valid())
     {
@@ -563,7 +567,8 @@ Fitting_report fit_T_spline_impl(const TriangleMesh& mesh, T_spline_surface<Geom
   report.layout = summarize_layout(net);
   if(!net.is_valid())
   {
-    const std::string why = net.failure_reason();
+    const std::string why =
+        net.failure_reason() + (not_remeshed.empty() ? std::string() : "; it is not remeshed: " + not_remeshed);
     if(internal::layout_failure_is_the_inputs(net.status))
       return stop(Fitting_report::UNSUPPORTED_INPUT, internal::layout_refusal(why));
     return stop(Fitting_report::FAILED, "the conformal net failed: " + why);

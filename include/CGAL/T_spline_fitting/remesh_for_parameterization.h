@@ -28,6 +28,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <iomanip>
+#include <sstream>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -49,6 +52,42 @@ double remeshing_edge_length(const CGAL::Surface_mesh<Point>& mesh, std::size_t 
 {
   const double area = CGAL::to_double(Polygon_mesh_processing::area(mesh));
   return std::sqrt(2 * area / (std::sqrt(3.0) * double((std::max)(vertex_count, std::size_t(1)))));
+}
+
+/// No edge longer than this many times the target edge length is refined or remeshed. Such an
+/// edge is cut into as many pieces, and the thin faces beside it into needles, whose isotropic
+/// remeshing takes time and memory without bound. A torus of 288 vertices with one vertex moved
+/// 10^4 diameters away (longest edge 12000 target lengths) ran out of 4 GB, and out of the
+/// machine's memory without a limit; moved 10^3 away (3750 lengths) it took 18 s and 0.5 GB. The
+/// meshes of CGAL's datasets stay below 70 (boeing.off, the longest: 68).
+constexpr double longest_remeshed_edge = 512;
+
+/// Why `mesh` is not refined or remeshed at `edge_length`, or "": its longest edge is more than
+/// `longest_remeshed_edge` times as long (a vertex far from the others, or needle faces).
+template <typename Point>
+std::string remeshing_refusal(const CGAL::Surface_mesh<Point>& mesh, double edge_length)
+{
+  typename CGAL::Surface_mesh<Point>::Edge_index longest;
+  double longest_length = 0;
+  for(auto e : edges(mesh))
+  {
+    const double l = std::sqrt(CGAL::to_double(CGAL::squared_distance(mesh.point(source(halfedge(e, mesh), mesh)),
+                                                                        mesh.point(target(halfedge(e, mesh), mesh)))));
+    if(l > longest_length)
+    {
+      longest_length = l;
+      longest = e;
+    }
+  }
+  if(!(longest_length > longest_remeshed_edge * edge_length))
+    return std::string();
+  const auto h = halfedge(longest, mesh);
+  std::ostringstream out;
+  out << std::setprecision(3) << "its longest edge, from (" << mesh.point(source(h, mesh)) << ") to ("
+      << mesh.point(target(h, mesh)) << "), is " << longest_length / edge_length
+      << " times the target edge length (" << edge_length << "), and refining it would cut the faces beside it "
+      << "into needles; is that a vertex far from the others, or a spike? Fix or remove it";
+  return out.str();
 }
 
 /// Refines a copy of `input` into `refined` with PMP isotropic remeshing at `edge_length` in which

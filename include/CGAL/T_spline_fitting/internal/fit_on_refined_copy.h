@@ -114,16 +114,30 @@ std::string refined_fit_failure(const Fitting_report& r, const T_spline_surface<
   return std::string();
 }
 
-/// refine_within_faces() of a coarse `mesh` into `refined`, with twice its vertices, at least
-/// `default_remeshing_vertices` and at most `max_vertices`; returns the refined vertex of every
-/// vertex of `mesh`.
+/// The edge length of the copy of a coarse `mesh` refined within its faces: twice its vertices,
+/// at least `default_remeshing_vertices` and at most `max_vertices`.
 template <typename Point>
-std::vector<typename CGAL::Surface_mesh<Point>::Vertex_index>
-refine_coarse_mesh(const CGAL::Surface_mesh<Point>& mesh, std::size_t max_vertices, CGAL::Surface_mesh<Point>& refined)
+double coarse_refinement_edge_length(const CGAL::Surface_mesh<Point>& mesh, std::size_t max_vertices)
 {
   const std::size_t vertices =
       (std::min)((std::max)(2 * std::size_t(mesh.number_of_vertices()), default_remeshing_vertices), max_vertices);
-  return refine_within_faces(mesh, remeshing_edge_length(mesh, vertices), refined);
+  return remeshing_edge_length(mesh, vertices);
+}
+
+/// refine_within_faces() of a coarse `mesh` into `refined` at coarse_refinement_edge_length();
+/// returns the refined vertex of every vertex of `mesh`, or nothing (and `refined` empty) with
+/// the reason in `refusal` when remeshing_refusal() refuses the mesh.
+template <typename Point>
+std::vector<typename CGAL::Surface_mesh<Point>::Vertex_index>
+refine_coarse_mesh(const CGAL::Surface_mesh<Point>& mesh, std::size_t max_vertices, CGAL::Surface_mesh<Point>& refined,
+                   std::string& refusal)
+{
+  const double length = coarse_refinement_edge_length(mesh, max_vertices);
+  refusal = remeshing_refusal(mesh, length);
+  refined.clear();
+  if(!refusal.empty())
+    return {};
+  return refine_within_faces(mesh, length, refined);
 }
 
 /// Converts `work`, the Surface_mesh copy of a one-component input, by `fit_one(refined, surface, np)`
@@ -144,11 +158,14 @@ std::string fit_on_refined_copy(const Work_mesh& work, const std::vector<std::si
   using parameters::get_parameter;
   Work_mesh refined;
   std::vector<typename Work_mesh::Vertex_index> refined_vertex;
+  std::string refusal;
   {
     Stage_scope<Default_fitting_visitor> stage(visitor, "refinement");
-    refined_vertex = refine_coarse_mesh(work, max_vertices, refined);
+    refined_vertex = refine_coarse_mesh(work, max_vertices, refined, refusal);
     report.add_timing("refinement", stage.finish());
   }
+  if(!refusal.empty())
+    return "it is not refined within its faces: " + refusal;
   // A loop that runs away on such a copy stops at 1.5 control points per vertex of it (anchor.off
   // reached 34555 on 18459 vertices in 224 s, and then its surface could not be exported; the
   // CAD parts that do converge in position, couplingdown and turbine, need 1.3 and 1.1).
