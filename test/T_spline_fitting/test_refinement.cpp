@@ -9,6 +9,8 @@
 // refined surface is always evaluated from its new control points alone (every Bezier element
 // extracted again, and by the blending functions), never from Bezier points kept from before.
 
+#include <CGAL/T_spline_fitting/internal/predicted_T_mesh.h>
+
 #include "t_spline_test_support.h"
 
 #include <iostream>
@@ -182,3 +184,25 @@ TEST(Refinement, ClosureStaysLocal)
   EXPECT_LT(r.closure_splits, 20u);
   EXPECT_LT(m.number_of_cells(), before + 40);
 }
+
+// The predicted first T-mesh (internal/predicted_T_mesh.h) refines the whole complex where every
+// target is small, four times the cells a round; it gives up as soon as it passes the
+// control-point cap instead of building a T-mesh the fit may not use (a spiked grid of 441
+// vertices ran out of memory there).
+TEST(Refinement, ThePredictedTMeshStopsAtTheControlPointCap)
+{
+  TSF::T_mesh coarse;
+  ASSERT_TRUE(coarse.initialize_uniform(rectangle_complex(), 512).ok); // 8 x 6 cells
+  // 32 ticks: 128 x 96 cells, below the finest base grid that is tried (64 ticks)
+  const std::vector<double> targets(coarse.number_of_elements(), 32);
+  TSF::T_mesh predicted;
+  ASSERT_TRUE(TSF::internal::predicted_T_mesh(coarse, targets, predicted, {}, 100000).ok);
+  const std::size_t needed = predicted.number_of_control_points();
+  EXPECT_GT(needed, 10000u);
+  TSF::T_mesh capped;
+  const TSF::Check_result c = TSF::internal::predicted_T_mesh(coarse, targets, capped, {}, 1000);
+  EXPECT_FALSE(c.ok);
+  EXPECT_NE(c.message.find("more than 1000 control points"), std::string::npos) << c.message;
+  EXPECT_LT(capped.number_of_control_points(), needed);
+}
+

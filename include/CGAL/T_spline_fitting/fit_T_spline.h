@@ -290,8 +290,7 @@ Fitting_result fit_T_spline_on_layout(const TriangleMesh& mesh, const Rectangle_
       const std::vector<double> targets = internal::target_cell_sizes(
           surface.mesh(), internal::estimate_element_errors(surface, problem), margin * tolerance);
       T_mesh predicted;
-      if(internal::predicted_T_mesh(surface.mesh(), targets, predicted, adjusted.column_multiple) &&
-         predicted.number_of_control_points() <= max_control_points)
+      if(internal::predicted_T_mesh(surface.mesh(), targets, predicted, adjusted.column_multiple, max_control_points))
         surface = Surface(predicted);
     }
   }

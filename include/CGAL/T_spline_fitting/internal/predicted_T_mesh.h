@@ -10,6 +10,12 @@
 // dyadic cells fit the targets with the fewest predicted cells (which also favours base grids of
 // nearly square cells); then every cell larger than the smallest target it overlaps is 4-split
 // (with the analysis-suitable closure of T_mesh::refine).
+//
+// The refinement stops as soon as the T-mesh has more control points than the fit may use: the
+// targets follow the coarse fit's elements, and where they are all small the splits cover the
+// whole complex, each round with four times the cells. A planar grid of 441 vertices with its
+// centre raised 10^4 above it had 29290 coarse elements, and the sixth round of its prediction
+// ran out of memory (137417 control points before it); the fit then starts from the coarse T-mesh.
 
 #ifndef CGAL_T_SPLINE_FITTING_INTERNAL_PREDICTED_T_MESH_H
 #define CGAL_T_SPLINE_FITTING_INTERNAL_PREDICTED_T_MESH_H
@@ -23,6 +29,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -62,9 +69,12 @@ inline std::array<Rectangle_complex::Length, 2> base_grid(const Rectangle_comple
 }
 
 /// A T-mesh on the complex of `coarse` whose cells are no larger than the targets of the
-/// elements of `coarse` they overlap.
+/// elements of `coarse` they overlap; a failure when it would have more than
+/// `max_control_points` control points.
 inline Check_result predicted_T_mesh(const T_mesh& coarse, const std::vector<double>& targets, T_mesh& mesh,
-                                     const std::vector<Rectangle_complex::Length>& column_multiple = {}, int octaves = 6)
+                                     const std::vector<Rectangle_complex::Length>& column_multiple = {},
+                                     std::size_t max_control_points = std::numeric_limits<std::size_t>::max(),
+                                     int octaves = 6)
 {
   typedef Rectangle_complex::Length Length;
   const Rectangle_complex& complex = coarse.complex();
@@ -135,12 +145,18 @@ inline Check_result predicted_T_mesh(const T_mesh& coarse, const std::vector<dou
     }
     if(marked.empty())
       break;
+    if(mesh.number_of_control_points() > max_control_points)
+      return Check_result::failure("the predicted T-mesh has more than " + std::to_string(max_control_points) +
+                                   " control points");
     const T_mesh::Refinement_report r = mesh.refine(marked);
     if(!r.ok)
       return Check_result::failure("refining the predicted T-mesh failed: " + r.message);
     if(r.requested == 0)
       break;
   }
+  if(mesh.number_of_control_points() > max_control_points)
+    return Check_result::failure("the predicted T-mesh has more than " + std::to_string(max_control_points) +
+                                 " control points");
   return Check_result::success();
 }
 
