@@ -146,8 +146,7 @@ inline Check_result predicted_T_mesh(const T_mesh& coarse, const std::vector<dou
     if(marked.empty())
       break;
     if(mesh.number_of_control_points() > max_control_points)
-      return Check_result::failure("the predicted T-mesh has more than " + std::to_string(max_control_points) +
-                                   " control points");
+      break; // refused below
     const T_mesh::Refinement_report r = mesh.refine(marked);
     if(!r.ok)
       return Check_result::failure("refining the predicted T-mesh failed: " + r.message);
