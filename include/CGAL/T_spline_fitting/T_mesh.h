@@ -1872,6 +1872,14 @@ inline T_mesh::Refinement_report T_mesh::refine(const std::vector<std::size_t>& 
   std::vector<std::size_t> just_split;
   std::size_t cells_seen = 0;
   std::unordered_map<std::size_t, std::vector<std::size_t>> around, rule_2_holds, nested;
+  // The cells a check read, once each: a march reads a cell for every step beside it, and
+  // nesting_fix marches again for every child, so the raw list repeats cells many times over.
+  auto read_once = [](std::vector<std::size_t>&& read) {
+    std::sort(read.begin(), read.end());
+    read.erase(std::unique(read.begin(), read.end()), read.end());
+    read.shrink_to_fit();
+    return std::move(read);
+  };
   auto unsplit = [&](const std::vector<std::size_t>& read) {
     return std::all_of(read.begin(), read.end(), [&](std::size_t c) { return cells_[c].alive; });
   };
@@ -1953,7 +1961,7 @@ inline T_mesh::Refinement_report T_mesh::refine(const std::vector<std::size_t>& 
         if(rule_2_fix(c, s, cells_read))
           splits.push_back(s);
         else
-          rule_2_holds[c] = std::move(cells_read);
+          rule_2_holds[c] = read_once(std::move(cells_read));
       }
     }
     if(splits.empty())
@@ -1975,7 +1983,7 @@ inline T_mesh::Refinement_report T_mesh::refine(const std::vector<std::size_t>& 
         if(nesting_fix(pieces_[p], s, cells_read))
           splits.push_back(s);
         else
-          nested[p] = std::move(cells_read);
+          nested[p] = read_once(std::move(cells_read));
       }
     }
     if(splits.empty())
