@@ -10,6 +10,7 @@
 #include <CGAL/T_spline_fitting/fit_T_spline.h>
 #include <CGAL/T_spline_fitting/mesh_checks.h>
 
+#include "analytic_meshes.h"
 #include "parameterized_meshes.h"
 #include "test_support.h"
 #include "uniform_fit_baseline.h"
@@ -19,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -452,6 +454,66 @@ void kitten_layout(Kitten& k)
 
 // The pipeline runs on the real layout (a twisted torus, fitted on its commensurate chart) and
 // what it reports is the honest measurement of the surface it returns. Capped to stay fast.
+// An annulus is one rectangle glued to itself across the seam of its cylinder map. The border
+// edges that cross the seam have their ends at the two far ends of the rectangle, and the
+// midpoint of their chart points on the far side of the surface: that sample once pulled a planar
+// annulus and a circular tube 40% of their diagonals off (522 control points and a folded cell
+// where 49 now do). Every sample's chart point must lie at its own angle around the axis, and
+// both shapes converge at once with few control points.
+TEST(FitTSpline, AnAnnulusIsFittedAcrossTheSeamOfItsCylinder)
+{
+  struct Case
+  {
+    const char* name;
+    tsf_test::Mesh mesh;
+    std::size_t max_control_points;
+  };
+  const double pi = std::acos(-1.0);
+  const int around = 48;
+  for(const Case& c : {Case{"planar annulus 1 < r < 2", tsf_test::make_annulus(1, 2, around, 8), 40},
+                       Case{"open cylinder of radius 1 and height 3", tsf_test::make_cylinder(1, 3, around, 30), 60}})
+  {
+    const auto net = TSF::compute_conformal_net(c.mesh, TSF::parameters::position_tolerance(0.002));
+    ASSERT_TRUE(net.is_valid()) << c.name << ": " << net.failure_reason();
+    ASSERT_EQ(net.complex.number_of_rectangles(), 1u) << c.name;
+    // The chart's u runs around the axis (either way, with the orientation of the faces): its
+    // angle differs from the point's by one constant.
+    const double width = double(net.complex.width(0)) * net.complex.unit();
+    const I::Fitting_samples samples = I::make_fitting_samples(c.mesh, get(CGAL::vertex_point, c.mesh),
+                                                               get(CGAL::vertex_index, c.mesh), net.complex, net.chart);
+    double worst = std::numeric_limits<double>::infinity();
+    for(double sign : {1.0, -1.0})
+    {
+      auto angle_off = [&](const I::Position_sample& p) {
+        const double d = std::atan2(p.point.y(), p.point.x()) - sign * 2 * pi * p.u / width;
+        return d - 2 * pi * std::floor(d / (2 * pi));
+      };
+      const double offset = angle_off(samples.positions.front());
+      double largest = 0;
+      for(const I::Position_sample& p : samples.positions)
+      {
+        const double d = std::abs(angle_off(p) - offset);
+        largest = std::max(largest, std::min(d, 2 * pi - d));
+      }
+      worst = std::min(worst, largest);
+    }
+    EXPECT_LT(worst, 2 * pi / around) << c.name << ": a sample's chart point is not at its angle around the axis";
+    std::size_t border_midpoints = 0;
+    for(const I::Position_sample& p : samples.positions)
+      border_midpoints += p.on_border && !p.vertex ? 1 : 0;
+    EXPECT_GE(border_midpoints, std::size_t(2 * around - 2)) << c.name; // both circles, all but the seam's edges
+
+    Surface s;
+    const TSF::Fitting_result f = TSF::fit_T_spline_on_layout(c.mesh, net.complex, net.chart, s,
+                                                              TSF::parameters::position_tolerance(0.002).normal_tolerance(0.1));
+    print(c.name, f);
+    EXPECT_TRUE(f.converged) << c.name << ": " << f.message;
+    EXPECT_LE(f.control_points, c.max_control_points) << c.name;
+    EXPECT_LE(f.error.relative_Hausdorff_distance, 0.002) << c.name;
+    EXPECT_LE(f.error.max_cell_normal_error, 0.02) << c.name;
+  }
+}
+
 TEST(FitTSpline, KittenThroughTheConformalNetRunsEndToEnd)
 {
   Kitten k;

@@ -135,6 +135,10 @@ bool write_layout_SVG(const std::string& path, const Rectangle_complex& complex,
       const Chart_point& q = chart[get(index, b)];
       if(p.patch != q.patch || p.patch >= n)
         continue;
+      // An edge across a side that its rectangle is glued to (a torus, an annulus) would be drawn
+      // across the whole rectangle.
+      if(std::abs(p.u - q.u) > 0.5 * w[p.patch] || std::abs(p.v - q.v) > 0.5 * h[p.patch])
+        continue;
       std::snprintf(buf, sizeof buf, "M%.1f %.1fL%.1f %.1f", X(p.patch, p.u), Y(p.patch, p.v), X(q.patch, q.u), Y(q.patch, q.v));
       paths[p.patch] += buf;
     }

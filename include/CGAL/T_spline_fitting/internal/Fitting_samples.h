@@ -37,6 +37,8 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <map>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -130,6 +132,53 @@ inline int large_face_subdivisions(double longest, double median_edge)
 }
 
 /// Reads the samples; `chart[i]` is the chart point of the vertex of index i (by `vim`).
+/// The boundary edges (as source and target vertex of the border halfedge) that cross a glued side
+/// of their rectangle: a rectangle glued to itself, as the cylinder of an annulus, has an edge's
+/// ends at its two far ends, and the midpoint of their chart points on the far side of the
+/// surface (an annulus was fitted 40% of its diagonal off). Each maps to the edge's midpoint in
+/// its face's frame, or to nothing where that lies beyond the rectangle or the face has no frame
+/// (the sample is left out, as the pieces of large faces across a glued side are).
+template <typename TriangleMesh>
+std::map<std::pair<std::size_t, std::size_t>, std::optional<std::array<double, 2>>>
+border_edges_across_glued_sides(const TriangleMesh& mesh, const Rectangle_complex& complex,
+                                const std::vector<Chart_point>& chart,
+                                const std::vector<std::array<std::size_t, 3>>& face_vertices,
+                                const std::vector<Face_frame>& frames)
+{
+  std::map<std::pair<std::size_t, std::size_t>, std::optional<std::array<double, 2>>> result;
+  std::size_t f = 0;
+  for(auto fd : faces(mesh))
+  {
+    const Face_frame& fr = frames[f];
+    auto h = halfedge(fd, mesh);
+    for(std::size_t k = 0; k < 3; ++k, h = next(h, mesh))
+    {
+      if(!CGAL::is_border(opposite(h, mesh), mesh))
+        continue;
+      const std::size_t a = face_vertices[f][k], b = face_vertices[f][(k + 1) % 3];
+      if(!fr.valid)
+      {
+        result[{b, a}] = std::nullopt; // no chart holds the face: nor its edge
+        continue;
+      }
+      const double w = double(complex.width(fr.patch)) * complex.unit(), ht = double(complex.height(fr.patch)) * complex.unit();
+      const double slack = 1e-9 * (w + ht);
+      auto moved = [&](const Chart_point& c, const std::array<double, 2>& in_frame) {
+        return c.patch != fr.patch || std::abs(c.u - in_frame[0]) > slack || std::abs(c.v - in_frame[1]) > slack;
+      };
+      if(!moved(chart[a], fr.corners[k]) && !moved(chart[b], fr.corners[(k + 1) % 3]))
+        continue;
+      const std::array<double, 2> mid{{0.5 * (fr.corners[k][0] + fr.corners[(k + 1) % 3][0]),
+                                       0.5 * (fr.corners[k][1] + fr.corners[(k + 1) % 3][1])}};
+      const bool inside = mid[0] >= 0 && mid[0] <= w && mid[1] >= 0 && mid[1] <= ht;
+      // The border halfedge runs against the face's: from corner k + 1 to corner k.
+      result[{b, a}] = inside ? std::optional<std::array<double, 2>>(mid) : std::nullopt;
+    }
+    ++f;
+  }
+  return result;
+}
+
 template <typename TriangleMesh, typename VertexPointMap, typename VertexIndexMap>
 Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPointMap& vpm, const VertexIndexMap& vim,
                                      const Rectangle_complex& complex, const std::vector<Chart_point>& chart,
@@ -300,6 +349,8 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
   // chart points: the measurement asks the surface to be near the boundary polygon, not only near
   // its corners, and where the conformal map squeezes the boundary nothing else pulls the
   // surface's edge out to it.
+  const std::map<std::pair<std::size_t, std::size_t>, std::optional<std::array<double, 2>>> across =
+      border_edges_across_glued_sides(mesh, complex, chart, face_vertices, frames);
   for(auto h : halfedges(mesh))
   {
     if(!CGAL::is_border(h, mesh))
@@ -309,11 +360,19 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
     const Chart_point& cb = chart[b];
     if(ca.patch != cb.patch || ca.patch >= complex.number_of_rectangles() || !std::isfinite(ca.u + ca.v + cb.u + cb.v))
       continue;
+    std::array<double, 2> mid{{0.5 * (ca.u + cb.u), 0.5 * (ca.v + cb.v)}};
+    const auto crossing = across.find({a, b});
+    if(crossing != across.end())
+    {
+      if(!crossing->second)
+        continue;
+      mid = *crossing->second;
+    }
     const auto [w, h2] = flat_size(ca.patch);
     Position_sample p;
     p.patch = ca.patch;
-    p.u = std::min(std::max(0.5 * (ca.u + cb.u), 0.0), w);
-    p.v = std::min(std::max(0.5 * (ca.v + cb.v), 0.0), h2);
+    p.u = std::min(std::max(mid[0], 0.0), w);
+    p.v = std::min(std::max(mid[1], 0.0), h2);
     p.point = 0.5 * (points[a] + points[b]);
     p.weight = 0.25 * (vertex_area[a] + vertex_area[b]);
     p.on_border = true;
