@@ -131,7 +131,6 @@ inline int large_face_subdivisions(double longest, double median_edge)
   return int(std::min(12.0, std::floor(longest / (2 * median_edge))));
 }
 
-/// Reads the samples; `chart[i]` is the chart point of the vertex of index i (by `vim`).
 /// The boundary edges (as source and target vertex of the border halfedge) that cross a glued side
 /// of their rectangle: a rectangle glued to itself, as the cylinder of an annulus, has an edge's
 /// ends at its two far ends, and the midpoint of their chart points on the far side of the
@@ -139,13 +138,13 @@ inline int large_face_subdivisions(double longest, double median_edge)
 /// its face's frame, or to nothing where that lies beyond the rectangle or the face has no frame
 /// (the sample is left out, as the pieces of large faces across a glued side are).
 template <typename TriangleMesh>
-std::map<std::pair<std::size_t, std::size_t>, std::optional<std::array<double, 2>>>
+std::map<std::pair<std::size_t, std::size_t>, std::optional<Chart_point>>
 border_edges_across_glued_sides(const TriangleMesh& mesh, const Rectangle_complex& complex,
                                 const std::vector<Chart_point>& chart,
                                 const std::vector<std::array<std::size_t, 3>>& face_vertices,
                                 const std::vector<Face_frame>& frames)
 {
-  std::map<std::pair<std::size_t, std::size_t>, std::optional<std::array<double, 2>>> result;
+  std::map<std::pair<std::size_t, std::size_t>, std::optional<Chart_point>> result;
   std::size_t f = 0;
   for(auto fd : faces(mesh))
   {
@@ -168,17 +167,20 @@ border_edges_across_glued_sides(const TriangleMesh& mesh, const Rectangle_comple
       };
       if(!moved(chart[a], fr.corners[k]) && !moved(chart[b], fr.corners[(k + 1) % 3]))
         continue;
-      const std::array<double, 2> mid{{0.5 * (fr.corners[k][0] + fr.corners[(k + 1) % 3][0]),
-                                       0.5 * (fr.corners[k][1] + fr.corners[(k + 1) % 3][1])}};
-      const bool inside = mid[0] >= 0 && mid[0] <= w && mid[1] >= 0 && mid[1] <= ht;
+      Chart_point mid;
+      mid.patch = fr.patch;
+      mid.u = 0.5 * (fr.corners[k][0] + fr.corners[(k + 1) % 3][0]);
+      mid.v = 0.5 * (fr.corners[k][1] + fr.corners[(k + 1) % 3][1]);
+      const bool inside = mid.u >= 0 && mid.u <= w && mid.v >= 0 && mid.v <= ht;
       // The border halfedge runs against the face's: from corner k + 1 to corner k.
-      result[{b, a}] = inside ? std::optional<std::array<double, 2>>(mid) : std::nullopt;
+      result[{b, a}] = inside ? std::optional<Chart_point>(mid) : std::nullopt;
     }
     ++f;
   }
   return result;
 }
 
+/// Reads the samples; `chart[i]` is the chart point of the vertex of index i (by `vim`).
 template <typename TriangleMesh, typename VertexPointMap, typename VertexIndexMap>
 Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPointMap& vpm, const VertexIndexMap& vim,
                                      const Rectangle_complex& complex, const std::vector<Chart_point>& chart,
@@ -349,7 +351,7 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
   // chart points: the measurement asks the surface to be near the boundary polygon, not only near
   // its corners, and where the conformal map squeezes the boundary nothing else pulls the
   // surface's edge out to it.
-  const std::map<std::pair<std::size_t, std::size_t>, std::optional<std::array<double, 2>>> across =
+  const std::map<std::pair<std::size_t, std::size_t>, std::optional<Chart_point>> across =
       border_edges_across_glued_sides(mesh, complex, chart, face_vertices, frames);
   for(auto h : halfedges(mesh))
   {
@@ -360,7 +362,10 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
     const Chart_point& cb = chart[b];
     if(ca.patch != cb.patch || ca.patch >= complex.number_of_rectangles() || !std::isfinite(ca.u + ca.v + cb.u + cb.v))
       continue;
-    std::array<double, 2> mid{{0.5 * (ca.u + cb.u), 0.5 * (ca.v + cb.v)}};
+    Chart_point mid;
+    mid.patch = ca.patch;
+    mid.u = 0.5 * (ca.u + cb.u);
+    mid.v = 0.5 * (ca.v + cb.v);
     const auto crossing = across.find({a, b});
     if(crossing != across.end())
     {
@@ -368,11 +373,11 @@ Fitting_samples make_fitting_samples(const TriangleMesh& mesh, const VertexPoint
         continue;
       mid = *crossing->second;
     }
-    const auto [w, h2] = flat_size(ca.patch);
+    const auto [w, h2] = flat_size(mid.patch);
     Position_sample p;
-    p.patch = ca.patch;
-    p.u = std::min(std::max(mid[0], 0.0), w);
-    p.v = std::min(std::max(mid[1], 0.0), h2);
+    p.patch = mid.patch;
+    p.u = std::min(std::max(mid.u, 0.0), w);
+    p.v = std::min(std::max(mid.v, 0.0), h2);
     p.point = 0.5 * (points[a] + points[b]);
     p.weight = 0.25 * (vertex_area[a] + vertex_area[b]);
     p.on_border = true;
