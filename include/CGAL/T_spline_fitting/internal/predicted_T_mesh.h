@@ -131,7 +131,7 @@ inline Check_result predicted_T_mesh(const T_mesh& coarse, const std::vector<dou
     if(!r.ok)
       return Check_result::failure("the predicted T-mesh cannot be made analysis-suitable: " + r.message);
   }
-  for(int round = 0; round < 64; ++round)
+  for(int round = 0; round < 64 && mesh.number_of_control_points() <= max_control_points; ++round)
   {
     std::vector<std::size_t> marked;
     for(std::size_t cell : mesh.cells())
@@ -145,8 +145,6 @@ inline Check_result predicted_T_mesh(const T_mesh& coarse, const std::vector<dou
     }
     if(marked.empty())
       break;
-    if(mesh.number_of_control_points() > max_control_points)
-      break; // refused below
     const T_mesh::Refinement_report r = mesh.refine(marked);
     if(!r.ok)
       return Check_result::failure("refining the predicted T-mesh failed: " + r.message);
